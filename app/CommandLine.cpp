@@ -1,0 +1,74 @@
+#include "CommandLine.h"
+
+#include <cstdlib>
+
+namespace pencil::app {
+
+std::optional<std::string> takeValue(std::vector<std::string>& args, const std::string& name) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == name) {
+            if (i + 1 >= args.size()) throw UsageError{"option " + name + " needs a value"};
+            std::string v = args[i + 1];
+            args.erase(args.begin() + static_cast<long>(i), args.begin() + static_cast<long>(i) + 2);
+            return v;
+        }
+        if (args[i].rfind(name + "=", 0) == 0) {
+            std::string v = args[i].substr(name.size() + 1);
+            args.erase(args.begin() + static_cast<long>(i));
+            return v;
+        }
+    }
+    return std::nullopt;
+}
+
+bool takeFlag(std::vector<std::string>& args, const std::string& name) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == name) {
+            args.erase(args.begin() + static_cast<long>(i));
+            return true;
+        }
+    }
+    return false;
+}
+
+namespace {
+std::uint64_t parseCount(const std::string& s, const std::string& option) {
+    char* end = nullptr;
+    unsigned long long v = std::strtoull(s.c_str(), &end, 10);
+    if (s.empty() || *end || v == 0) throw UsageError{"option " + option + " needs a positive integer, got '" + s + "'"};
+    return v;
+}
+
+void addDeclare(const std::string& spec, ParseOptions& options) {
+    auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0) throw UsageError{"expected NAME=VALUE, got '" + spec + "'"};
+    options.declares.emplace_back(spec.substr(0, eq), spec.substr(eq + 1));
+}
+} // namespace
+
+void takeParseOptions(std::vector<std::string>& args, ParseOptions& options) {
+    std::vector<std::string> rest;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        auto value = [&](const std::string& opt) {
+            if (i + 1 >= args.size()) throw UsageError{"option " + opt + " needs a value"};
+            return args[++i];
+        };
+        if (a == "-I") options.includeDirs.push_back(value(a));
+        else if (a.rfind("-I", 0) == 0 && a.size() > 2) options.includeDirs.push_back(a.substr(2));
+        else if (a.rfind("+L", 0) == 0 && a.size() > 2) options.includeDirs.push_back(a.substr(2));
+        else if (a.rfind("Library_Path=", 0) == 0) options.includeDirs.push_back(a.substr(13));
+        else if (a == "-D") addDeclare(value(a), options);
+        else if (a.rfind("-D", 0) == 0 && a.size() > 2 && a.find('=') != std::string::npos) addDeclare(a.substr(2), options);
+        else if (a.rfind("Declare=", 0) == 0) addDeclare(a.substr(8), options);
+        else if (a == "--skip-unsupported") options.skipUnsupported = true;
+        else if (a == "--max-iterations") options.maxIterations = parseCount(value(a), a);
+        else if (a.rfind("--max-iterations=", 0) == 0) options.maxIterations = parseCount(a.substr(17), "--max-iterations");
+        else if (a == "--max-macro-depth") options.maxMacroDepth = static_cast<int>(parseCount(value(a), a));
+        else if (a == "--max-include-depth") options.maxIncludeDepth = static_cast<int>(parseCount(value(a), a));
+        else rest.push_back(a);
+    }
+    args = std::move(rest);
+}
+
+} // namespace pencil::app

@@ -1,0 +1,24 @@
+#pragma once
+// Shared option handling for the subcommands: flags in our spelling and in POV-Ray's.
+#include "pencil/parser/Parser.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pencil::app {
+
+// Thrown for bad command lines; main prints it and exits with status 2.
+struct UsageError {
+    std::string message;
+};
+
+// Consumes the options every scene-reading command shares (-I, -D, +L, Declare=, --skip-unsupported,
+// --max-iterations) from args; leaves the rest in order.
+void takeParseOptions(std::vector<std::string>& args, ParseOptions& options);
+
+// Returns the value of "--name VALUE" / "--name=VALUE" and removes it, if present.
+std::optional<std::string> takeValue(std::vector<std::string>& args, const std::string& name);
+bool takeFlag(std::vector<std::string>& args, const std::string& name);
+
+} // namespace pencil::app

@@ -1,0 +1,42 @@
+// pencil: POV-Ray-compatible scene tools. Subcommands: parse (render, reference and compare follow).
+#include "CommandLine.h"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace pencil::app {
+int parseCommand(std::vector<std::string> args);
+}
+
+namespace {
+const char* kUsage =
+    "usage: pencil COMMAND [options]\n"
+    "commands:\n"
+    "  parse SCENE [--json] [-I DIR] [-D NAME=VALUE] [--skip-unsupported] [--max-iterations N]\n"
+    "        read a POV-Ray 3.7 scene; print a summary, or the scene as JSON\n";
+}
+
+int main(int argc, char** argv) {
+    std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+        std::cout << kUsage;
+        return args.empty() ? 2 : 0;
+    }
+    std::string command = args[0];
+    args.erase(args.begin());
+    try {
+        if (command == "parse") return pencil::app::parseCommand(args);
+        std::cerr << "pencil: unknown command '" << command << "'\n" << kUsage;
+        return 2;
+    } catch (const pencil::app::UsageError& e) {
+        std::cerr << "pencil " << command << ": " << e.message << "\n";
+        return 2;
+    } catch (const pencil::ParseError& e) {
+        std::cerr << e.what();
+        return 2;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "pencil: out of memory\n";
+        return 2;
+    }
+}

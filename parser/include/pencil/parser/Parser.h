@@ -1,0 +1,32 @@
+#pragma once
+// Entry point of the scene-language front end: POV-Ray 3.7 SDL -> immutable Scene.
+#include "pencil/parser/ParseError.h"
+#include "pencil/parser/Scene.h"
+
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace pencil {
+
+struct ParseOptions {
+    std::vector<std::string> includeDirs;                        // -I DIR, searched after the file's folder
+    std::vector<std::pair<std::string, std::string>> declares;   // -D NAME=VALUE
+    bool skipUnsupported = false; // unsupported features become warnings and the item is left out
+    bool standardIncludes = true; // search POV-Ray's include folder last
+    std::uint64_t maxIterations = 10'000'000; // per #while / #for loop
+    int maxMacroDepth = 1000;
+    int maxIncludeDepth = 64;
+    int imageWidth = 320, imageHeight = 240; // image_width / image_height
+    double clock = 0.0;
+    std::ostream* messages = nullptr; // #debug, warnings; stderr when null
+};
+
+// Throws ParseError (with a complete located message) on bad input.
+Scene parseScene(const std::string& path, const ParseOptions& options = {});
+// Same, from text in memory; `name` is used in messages and for relative includes.
+Scene parseSceneText(const std::string& text, const std::string& name, const ParseOptions& options = {});
+
+} // namespace pencil

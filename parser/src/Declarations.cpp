@@ -1,0 +1,490 @@
+// Symbols and the directives that create values: #declare/#local (with arrays and functions),
+// #include, #version, #debug/#warning/#error, #default.
+#include "ExpressionParser.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+
+namespace pencil::sdl {
+
+const char* typeName(const Value& v) {
+    switch (v.index()) {
+    case 0: return "undefined";
+    case 1: {
+        const auto& n = std::get<Numeric>(v);
+        return n.isFloat() ? "a float" : n.colour ? "a colour" : "a vector";
+    }
+    case 2: return "a string";
+    case 3: return "an array";
+    case 4: return "an object";
+    case 5: return "a texture";
+    case 6: return "a pigment";
+    case 7: return "a finish";
+    case 8: return "an interior";
+    case 9: return "a material";
+    case 10: return "a camera";
+    case 11: return "a light_source";
+    case 12: return "a transform";
+    case 13: return "a function";
+    case 14: return "a macro";
+    case 15: return "an unsupported item";
+    }
+    return "a value";
+}
+
+std::shared_ptr<Symbol> Interpreter::lookup(std::uint32_t name) const {
+    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
+        auto f = it->find(name);
+        if (f != it->end()) return f->second;
+    }
+    return nullptr;
+}
+
+std::shared_ptr<Symbol> Interpreter::lookupChecked(const Token& ident) {
+    auto sym = lookup(ident.symbol);
+    if (!sym) {
+        std::string msg = "undeclared identifier '" + spelling(ident) + "'";
+        std::string guess = suggestIdentifier(spelling(ident));
+        if (!guess.empty()) msg += " (did you mean '" + guess + "'?)";
+        error(ident, msg);
+    }
+    if (sym->deprecated && !(sym->deprecatedOnce && sym->deprecationShown)) {
+        sym->deprecationShown = true;
+        warning(ident, "'" + spelling(ident) + "' is deprecated" +
+                           (sym->deprecatedMessage.empty() ? std::string() : ": " + sym->deprecatedMessage));
+    }
+    if (auto* u = std::get_if<std::shared_ptr<const Unsupported>>(&sym->value)) {
+        std::string msg = "'" + spelling(ident) + "' is " + (*u)->feature + ", which is not supported (declared at " +
+                          (*u)->where.str() + ")";
+        error(ident, msg);
+    }
+    return sym;
+}
+
+// #declare overwrites an existing identifier wherever it lives (so a macro parameter passed by
+// reference is written through) and otherwise creates a global; #local always writes the
+// innermost table.
+void Interpreter::declare(std::uint32_t name, Value value, bool local, const Token& at) {
+    if (local) {
+        auto& scope = scopes_.back();
+        auto it = scope.find(name);
+        if (it != scope.end()) {
+            it->second->value = std::move(value);
+            return;
+        }
+        auto s = std::make_shared<Symbol>();
+        s->value = std::move(value);
+        s->declaredAt = locationOf(at);
+        scope.emplace(name, std::move(s));
+        return;
+    }
+    if (auto existing = lookup(name)) {
+        existing->value = std::move(value);
+        return;
+    }
+    auto s = std::make_shared<Symbol>();
+    s->value = std::move(value);
+    s->declaredAt = locationOf(at);
+    scopes_.front().emplace(name, std::move(s));
+}
+
+void Interpreter::directiveDeclare(const Token& d, bool local) {
+    Token name = rawNext();
+    bool deprecated = false, once = false;
+    std::string deprecationMessage;
+    if (name.is(kw_deprecated)) {
+        deprecated = true;
+        name = rawNext();
+        if (name.is(kw_once)) {
+            once = true;
+            name = rawNext();
+        }
+        if (name.kind == TokenKind::String) {
+            deprecationMessage = sources_.file(name.file).strings[name.symbol];
+            name = rawNext();
+        }
+    }
+    if (name.kind == TokenKind::Keyword)
+        error(name, "cannot #" + spelling(d) + " the reserved word '" + spelling(name) + "'");
+    if (name.kind != TokenKind::Identifier) unexpected(name, ("an identifier after #" + spelling(d)).c_str());
+
+    if (rawAt(0).is(Punct::LBracket)) {
+        auto sym = lookupChecked(name);
+        assignArrayElement(name, sym, local);
+        return;
+    }
+    Token eq = rawNext();
+    if (!eq.is(Punct::Equal)) unexpected(eq, ("'=' after '#" + spelling(d) + " " + spelling(name) + "'").c_str());
+    Value v = parseRValue();
+    if (lookahead().is(Punct::Semicolon)) next();
+    declare(name.symbol, std::move(v), local, name);
+    if (deprecated) {
+        auto sym = lookup(name.symbol);
+        sym->deprecated = true;
+        sym->deprecatedOnce = once;
+        sym->deprecatedMessage = deprecationMessage;
+    }
+}
+
+void Interpreter::assignArrayElement(const Token& nameTok, const std::shared_ptr<Symbol>& sym, bool) {
+    auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
+    if (!arr) error(nameTok, "'" + spelling(nameTok) + "' is not an array");
+    ArrayValue& a = **arr;
+    std::size_t index = 0;
+    for (std::size_t dim = 0; dim < a.dims.size(); ++dim) {
+        Token lb = next();
+        if (!lb.is(Punct::LBracket)) unexpected(lb, "'[' for the next array index");
+        Token at = lookahead();
+        double i = parseFloat();
+        expect(Punct::RBracket, "after the array index");
+        long k = static_cast<long>(i);
+        if (k < 0 || k >= a.dims[dim])
+            error(at, "array index " + std::to_string(k) + " out of range for '" + spelling(nameTok) + "' (size " +
+                          std::to_string(a.dims[dim]) + ")");
+        index = index * a.dims[dim] + static_cast<std::size_t>(k);
+    }
+    if (lookahead().is(Punct::LBracket)) error(lookahead(), "too many indices for '" + spelling(nameTok) + "'");
+    expect(Punct::Equal, "in the array element assignment");
+    Value v = parseRValue();
+    if (lookahead().is(Punct::Semicolon)) next();
+    // Arrays hold one kind of value unless declared 'mixed'.
+    if (!a.mixed) {
+        for (const auto& e : a.elements) {
+            if (std::holds_alternative<std::monostate>(e)) continue;
+            bool sameKind = e.index() == v.index();
+            if (sameKind) break;
+            error(nameTok, std::string("cannot store ") + typeName(v) + " in an array of " + typeName(e) +
+                               " (declare it 'array mixed' to allow that)");
+        }
+    }
+    a.elements[index] = std::move(v);
+}
+
+std::vector<int> Interpreter::parseArrayDims(const Token& at) {
+    std::vector<int> dims;
+    std::size_t total = 1;
+    while (lookahead().is(Punct::LBracket)) {
+        next();
+        Token sizeAt = lookahead();
+        double n = parseFloat();
+        expect(Punct::RBracket, "after the array size");
+        if (n < 1 || n > 1e8) error(sizeAt, "array size " + std::to_string(static_cast<long long>(n)) + " is out of range");
+        dims.push_back(static_cast<int>(n));
+        total *= static_cast<std::size_t>(n);
+        if (total > 100'000'000) error(sizeAt, "array of more than 100 million elements");
+    }
+    if (dims.empty()) unexpected(lookahead(), "'[' with the array size");
+    (void)at;
+    return dims;
+}
+
+namespace {
+
+bool isObjectKeyword(Keyword k) {
+    switch (k) {
+    case kw_sphere:
+    case kw_plane:
+    case kw_box:
+    case kw_cylinder:
+    case kw_cone:
+    case kw_quadric:
+    case kw_union:
+    case kw_intersection:
+    case kw_difference:
+    case kw_merge:
+    case kw_object: return true;
+    default: return false;
+    }
+}
+
+} // namespace
+
+bool Interpreter::isObjectStart(const Token& t) { return t.kind == TokenKind::Keyword && isObjectKeyword(t.keyword); }
+
+Value Interpreter::parseRValue(bool allowObjects) {
+    Token t = next();
+    if (t.kind == TokenKind::Keyword) {
+        if (isObjectKeyword(t.keyword)) {
+            if (!allowObjects) unexpected(t, "a value");
+            return std::shared_ptr<const ObjectNode>(parseObject(t));
+        }
+        switch (t.keyword) {
+        case kw_light_source: return parseLight(t);
+        case kw_texture: return parseTexture(t);
+        case kw_pigment: return parsePigment(t);
+        case kw_finish: return parseFinish(t);
+        case kw_interior: return parseInterior(t);
+        case kw_material: return parseMaterial(t);
+        case kw_camera: return parseCamera(t);
+        case kw_transform: return parseTransformBlock(t);
+        case kw_color:
+        case kw_colour:
+        case kw_red:
+        case kw_green:
+        case kw_blue:
+        case kw_filter:
+        case kw_transmit:
+            unget(t);
+            return fromColour(parseColour());
+        case kw_concat:
+        case kw_str:
+        case kw_vstr:
+        case kw_substr:
+        case kw_chr:
+        case kw_strupr:
+        case kw_strlwr:
+            unget(t);
+            return parseString();
+        case kw_array: {
+            bool mixed = acceptKeyword(kw_mixed);
+            auto arr = std::make_shared<ArrayValue>();
+            arr->mixed = mixed;
+            arr->dims = parseArrayDims(t);
+            std::size_t total = 1;
+            for (int d : arr->dims) total *= static_cast<std::size_t>(d);
+            arr->elements.resize(total);
+            if (lookahead().is(Punct::LBrace)) {
+                // Nested initialiser lists, one level per dimension, filled row-major.
+                std::size_t cursor = 0;
+                std::function<void(std::size_t)> fill = [&](std::size_t level) {
+                    Token lb = expect(Punct::LBrace, "to start the array initialiser");
+                    for (int i = 0; i < arr->dims[level]; ++i) {
+                        if (i > 0) expect(Punct::Comma, "between array elements");
+                        if (level + 1 < arr->dims.size()) {
+                            fill(level + 1);
+                        } else {
+                            Value e = parseRValue();
+                            if (!arr->mixed && cursor > 0 && arr->elements[0].index() != e.index())
+                                error(lb, std::string("array initialiser mixes ") + typeName(arr->elements[0]) +
+                                              " and " + typeName(e) + " (declare it 'array mixed')");
+                            arr->elements[cursor++] = std::move(e);
+                        }
+                    }
+                    accept(Punct::Comma); // a trailing comma is allowed
+                    Token rb = next();
+                    if (!rb.is(Punct::RBrace))
+                        error(rb, rb.is(Punct::Comma) || rb.kind == TokenKind::Number
+                                      ? "too many elements in the array initialiser (size " +
+                                            std::to_string(arr->dims[level]) + ")"
+                                      : "expected '}' to close the array initialiser, found " + describe(rb));
+                };
+                fill(0);
+            }
+            return arr;
+        }
+        case kw_function: {
+            auto f = std::make_shared<FunctionDef>();
+            f->where = locationOf(t);
+            if (accept(Punct::LParen)) {
+                if (!accept(Punct::RParen)) {
+                    for (;;) {
+                        Token p = next();
+                        if (p.kind != TokenKind::Identifier && p.kind != TokenKind::Keyword)
+                            unexpected(p, "a function parameter name");
+                        f->params.push_back(p.symbol);
+                        if (accept(Punct::RParen)) break;
+                        expect(Punct::Comma, "between function parameters");
+                    }
+                }
+            } else {
+                f->params = {interner_.intern("x"), interner_.intern("y"), interner_.intern("z")};
+            }
+            Token lb = expect(Punct::LBrace, "to start the function body");
+            if (!pushback_.empty()) error(lb, "internal: function body with pending tokens");
+            Frame& fr = frames_.back();
+            const auto& toks = sources_.file(fr.file).tokens;
+            if (fr.pos < fr.end && toks[fr.pos].is(kw_internal)) {
+                next();
+                expect(Punct::LParen, "after 'internal'");
+                f->internal = static_cast<int>(parseFloat());
+                expect(Punct::RParen, "to close 'internal'");
+                expect(Punct::RBrace, "to close the function body");
+                return std::shared_ptr<const FunctionDef>(f);
+            }
+            if (fr.pos < fr.end && toks[fr.pos].kind == TokenKind::Keyword &&
+                (toks[fr.pos].keyword == kw_pigment || toks[fr.pos].keyword == kw_unsupported)) {
+                Token what = toks[fr.pos];
+                skipBlock(lb);
+                auto u = std::make_shared<Unsupported>();
+                u->feature = "a function of a " + spelling(what);
+                u->where = locationOf(what);
+                return std::shared_ptr<const Unsupported>(u);
+            }
+            f->file = fr.file;
+            f->begin = fr.pos;
+            int depth = 1;
+            std::size_t p = fr.pos;
+            for (; p < fr.end; ++p) {
+                if (toks[p].is(Punct::LBrace)) ++depth;
+                if (toks[p].is(Punct::RBrace) && --depth == 0) break;
+            }
+            if (p >= fr.end) error(lb, "unclosed function body");
+            f->end = p;
+            // Bind the identifiers the body uses now, as POV-Ray compiles functions when declared.
+            for (std::size_t i = f->begin; i < f->end; ++i) {
+                const Token& b = toks[i];
+                if (b.kind != TokenKind::Identifier) continue;
+                if (std::find(f->params.begin(), f->params.end(), b.symbol) != f->params.end()) continue;
+                auto sym = lookup(b.symbol);
+                if (!sym) continue;
+                if (auto* n = std::get_if<Numeric>(&sym->value)) f->captures[b.symbol] = *n;
+            }
+            fr.pos = p + 1;
+            return std::shared_ptr<const FunctionDef>(f);
+        }
+        case kw_unsupported: {
+            Token after = lookahead();
+            auto u = std::make_shared<Unsupported>();
+            u->feature = "a " + spelling(t);
+            u->where = locationOf(t);
+            if (after.is(Punct::LBrace)) {
+                Token lb = next();
+                skipBlock(lb);
+                return std::shared_ptr<const Unsupported>(u);
+            }
+            error(t, "unsupported feature '" + spelling(t) + "'");
+        }
+        default: break;
+        }
+    }
+    if (t.kind == TokenKind::String) return sources_.file(t.file).strings[t.symbol];
+    if (t.kind == TokenKind::Identifier) {
+        if (!functionArgs_.empty()) {
+            unget(t);
+            return parseNumeric();
+        }
+        auto sym = lookupChecked(t);
+        const Value& v = sym->value;
+        if (std::holds_alternative<Numeric>(v) || std::holds_alternative<std::shared_ptr<const FunctionDef>>(v)) {
+            unget(t);
+            return parseNumeric();
+        }
+        if (auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
+            if (!lookahead().is(Punct::LBracket)) return std::make_shared<ArrayValue>(**arr); // arrays copy
+            const ArrayValue& a = **arr;
+            std::size_t index = 0;
+            for (std::size_t dim = 0; dim < a.dims.size(); ++dim) {
+                Token lb = next();
+                if (!lb.is(Punct::LBracket)) unexpected(lb, "'[' for the next array index");
+                Token at = lookahead();
+                long k = static_cast<long>(parseFloat());
+                expect(Punct::RBracket, "after the array index");
+                if (k < 0 || k >= a.dims[dim])
+                    error(at, "array index " + std::to_string(k) + " out of range for '" + spelling(t) + "' (size " +
+                                  std::to_string(a.dims[dim]) + ")");
+                index = index * a.dims[dim] + static_cast<std::size_t>(k);
+            }
+            const Value& e = a.elements[index];
+            if (std::holds_alternative<std::monostate>(e))
+                error(t, "array element of '" + spelling(t) + "' used before it was initialised");
+            if (auto* n = std::get_if<Numeric>(&e)) {
+                ExpressionParser p(*this);
+                p.pendingPrimary = *n;
+                return p.expression();
+            }
+            return e;
+        }
+        return v;
+    }
+    unget(t);
+    return parseNumeric();
+}
+
+void Interpreter::includeFile(const Token& d) {
+    std::string name = parseString();
+    namespace fs = std::filesystem;
+    std::vector<std::string> searched;
+    std::string found;
+    auto tryDir = [&](const std::string& dir) {
+        if (!found.empty()) return;
+        fs::path p = dir.empty() ? fs::path(name) : fs::path(dir) / name;
+        searched.push_back(dir.empty() ? "." : dir);
+        std::error_code ec;
+        if (fs::is_regular_file(p, ec)) found = p.lexically_normal().string();
+    };
+    if (fs::path(name).is_absolute()) {
+        std::error_code ec;
+        if (fs::is_regular_file(name, ec)) found = name;
+        searched.push_back("(absolute path)");
+    } else {
+        const SourceFile& current = sources_.file(frames_.back().file);
+        tryDir(fs::path(current.path).parent_path().string());
+        for (const auto& dir : options_.includeDirs) tryDir(dir);
+        if (options_.standardIncludes) tryDir("/usr/share/povray-3.7/include");
+    }
+    if (found.empty()) {
+        std::string list;
+        for (const auto& s : searched) list += (list.empty() ? "" : ", ") + s;
+        error(d, "cannot find include file \"" + name + "\" (searched: " + list + ")");
+    }
+    if (includeDepth_ + 1 > options_.maxIncludeDepth)
+        error(d, "#include nested deeper than " + std::to_string(options_.maxIncludeDepth) + " files");
+    std::uint32_t index;
+    try {
+        index = sources_.load(found, found);
+    } catch (const LexError& e) {
+        lexFailure(e);
+    }
+    const SourceFile& f = sources_.file(index);
+    Frame fr{Frame::File, index, 0, f.tokens.size() - 1, {}, d, true, 0, scopes_.size()};
+    scopes_.emplace_back(); // include files have their own #local table
+    frames_.push_back(fr);
+    ++includeDepth_;
+}
+
+void Interpreter::directiveVersion(const Token& d) {
+    Token at = lookahead();
+    double v = parseFloat();
+    if (lookahead().is(Punct::Semicolon)) next();
+    if (v < 1.0 || v > 3.8) {
+        if (v > 3.8) warning(at, "#version " + std::to_string(v) + " is newer than this parser's 3.7");
+        else error(at, "#version " + std::to_string(v) + " is out of range");
+    }
+    languageVersion_ = v;
+    versionSet_ = true;
+    (void)d;
+}
+
+void Interpreter::directiveMessage(const Token& d) {
+    std::string text = parseString();
+    if (d.keyword == kw_debug) {
+        messages() << text;
+        messages().flush();
+    } else if (d.keyword == kw_warning) {
+        warning(d, text);
+    } else {
+        error(d, "#error: " + text);
+    }
+}
+
+void Interpreter::directiveDefault(const Token& d) {
+    expect(Punct::LBrace, "after #default");
+    for (;;) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        if (t.is(kw_texture)) {
+            defaultTexture_ = parseTexture(t);
+        } else if (t.is(kw_pigment)) {
+            auto p = parsePigment(t);
+            auto tex = std::make_shared<TextureItem>(*defaultTexture_);
+            tex->value.pigment = p->value;
+            tex->unsupported.insert(tex->unsupported.end(), p->unsupported.begin(), p->unsupported.end());
+            defaultTexture_ = tex;
+        } else if (t.is(kw_finish)) {
+            auto f = parseFinish(t);
+            auto tex = std::make_shared<TextureItem>(*defaultTexture_);
+            tex->value.finish = f->value;
+            tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
+            defaultTexture_ = tex;
+        } else if (t.kind == TokenKind::Keyword && (t.keyword == kw_unsupported)) {
+            unsupported(t, spelling(t) + " in #default");
+            skipUnsupportedItem(t);
+        } else {
+            unexpected(t, "texture, pigment or finish in #default");
+        }
+    }
+    (void)d;
+}
+
+} // namespace pencil::sdl

@@ -1,0 +1,169 @@
+// Compiler-style messages: file:line:column: error: text, the source line, a caret, and the
+// chain of includes and macro calls that led there.
+#include "Interpreter.h"
+
+#include <algorithm>
+#include <deque>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+namespace pencil {
+
+std::string SourceLocation::str() const {
+    if (!file) return "<unknown>";
+    return *file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
+const std::string* internFileName(const std::string& name) {
+    static std::mutex mutex;
+    static std::deque<std::string> names;
+    std::lock_guard lock(mutex);
+    for (const auto& n : names)
+        if (n == name) return &n;
+    names.push_back(name);
+    return &names.back();
+}
+
+} // namespace pencil
+
+namespace pencil::sdl {
+
+SourceLocation Interpreter::locationOf(const Token& t) const {
+    if (t.file >= sources_.size()) return {};
+    return SourceLocation{sources_.file(t.file).internedName, t.line, t.column};
+}
+
+std::string Interpreter::describe(const Token& t) const {
+    switch (t.kind) {
+    case TokenKind::EndOfInput: return "end of input";
+    case TokenKind::Number: {
+        std::ostringstream s;
+        s << "number " << t.number;
+        return s.str();
+    }
+    case TokenKind::String: return "string \"" + sources_.file(t.file).strings[t.symbol] + "\"";
+    case TokenKind::Identifier: return "identifier '" + interner_.name(t.symbol) + "'";
+    case TokenKind::Keyword: return "'" + interner_.name(t.symbol) + "'";
+    case TokenKind::Directive: return "'#" + interner_.name(t.symbol) + "'";
+    case TokenKind::Punct: return std::string("'") + punctSpelling(t.punct) + "'";
+    }
+    return "?";
+}
+
+namespace {
+
+std::string caretLines(const SourceFile& file, std::uint32_t line, std::uint32_t column) {
+    std::string_view text = file.lineText(line);
+    if (text.empty() && line == 0) return {};
+    std::string shown(text);
+    for (char& c : shown)
+        if (c == '\t' || static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = ' ';
+    std::string caret(column > 0 ? column - 1 : 0, ' ');
+    return "    " + shown + "\n    " + caret + "^\n";
+}
+
+} // namespace
+
+namespace {
+std::string formatAt(const SourceCache& sources, const SourceLocation& at, std::uint32_t file, const char* kind,
+                     const std::string& message, const std::string& chain) {
+    std::string out = at.str() + ": " + kind + ": " + message + "\n";
+    if (file < sources.size()) out += caretLines(sources.file(file), at.line, at.column);
+    out += chain;
+    return out;
+}
+} // namespace
+
+void Interpreter::error(const Token& at, const std::string& message) {
+    SourceLocation where = locationOf(at);
+    std::string chain;
+    // Innermost first: which include or macro call brought us to this token.
+    for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
+        if (!it->hasCallSite) continue;
+        SourceLocation from = locationOf(it->callSite);
+        if (it->kind == Frame::Macro)
+            chain += "  in macro '" + interner_.name(it->macroName) + "' called from " + from.str() + "\n";
+        else if (it->kind == Frame::File)
+            chain += "  included from " + from.str() + "\n";
+        else
+            chain += "  in function called from " + from.str() + "\n";
+    }
+    throw ParseError(where, message, formatAt(sources_, where, at.file, "error", message, chain));
+}
+
+void Interpreter::error(const SourceLocation& at, const std::string& message) {
+    std::uint32_t file = ~0u;
+    for (std::uint32_t i = 0; i < sources_.size(); ++i)
+        if (sources_.file(i).internedName == at.file) file = i;
+    throw ParseError(at, message, formatAt(sources_, at, file, "error", message, ""));
+}
+
+void Interpreter::warning(const Token& at, const std::string& message) {
+    SourceLocation where = locationOf(at);
+    std::string key = where.str() + message;
+    if (!warningsShown_.insert(key).second) return;
+    messages() << formatAt(sources_, where, at.file, "warning", message, "");
+}
+
+void Interpreter::warning(const SourceLocation& at, const std::string& message) {
+    std::string key = at.str() + message;
+    if (!warningsShown_.insert(key).second) return;
+    messages() << at.str() << ": warning: " << message << "\n";
+}
+
+void Interpreter::unexpected(const Token& t, const char* expected) {
+    std::string msg = std::string("expected ") + expected + ", found " + describe(t);
+    if (t.kind == TokenKind::Identifier && !lookup(t.symbol)) {
+        msg = "undeclared identifier '" + spelling(t) + "'";
+        std::string guess = suggestIdentifier(spelling(t));
+        if (!guess.empty()) msg += " (did you mean '" + guess + "'?)";
+        msg += std::string("; expected ") + expected;
+    }
+    error(t, msg);
+}
+
+void Interpreter::unsupported(const Token& at, const std::string& feature) {
+    if (!options_.skipUnsupported)
+        error(at, "unsupported feature '" + feature + "' (use --skip-unsupported to leave it out)");
+    warning(at, "unsupported feature '" + feature + "' left out");
+}
+
+void Interpreter::lexFailure(const LexError& e) {
+    if (e.file == ~0u) throw ParseError({}, e.message, "error: " + e.message + "\n");
+    Token t;
+    t.file = e.file;
+    t.line = e.line;
+    t.column = e.column;
+    error(t, e.message);
+}
+
+namespace {
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+} // namespace
+
+std::string Interpreter::suggestIdentifier(const std::string& name) const {
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(1, name.size() / 3) + 1;
+    auto consider = [&](const std::string& candidate) {
+        if (candidate == name) return;
+        std::size_t d = editDistance(name, candidate);
+        if (d < bestDistance) bestDistance = d, best = candidate;
+    };
+    for (const auto& scope : scopes_)
+        for (const auto& [id, sym] : scope) consider(interner_.name(id));
+    for (int k = 0; k < kw_unsupported; ++k) consider(std::string(keywordName(static_cast<Keyword>(k))));
+    return best;
+}
+
+} // namespace pencil::sdl

@@ -1,0 +1,48 @@
+#pragma once
+// Recursive-descent evaluation of numeric expressions with POV-Ray's precedence, lowest first:
+//   c ? a : b   |   &   < <= = != >= >   + -   * /   unary + - !   postfix .x .red ...
+// Floats are promoted to every component when they meet a vector or colour.
+#include "Interpreter.h"
+
+#include <optional>
+
+namespace pencil::sdl {
+
+class ExpressionParser {
+public:
+    explicit ExpressionParser(Interpreter& in) : in_(in) {}
+
+    Numeric expression();          // the full grammar (ternary level)
+    Numeric additive();            // + - and tighter (used after rgb, which takes a sum)
+    // A primary already consumed by the caller (an array element that turned out numeric).
+    std::optional<Numeric> pendingPrimary;
+
+    // Built-in functions (Builtins.cpp). `kw` is the function keyword just read.
+    Numeric callBuiltin(const Token& kw);
+    Numeric callUserFunction(const Token& name, const FunctionDef& f);
+    Numeric colourKeyword(const Token& kw); // rgb rgbf rgbt rgbft srgb...
+
+private:
+    Interpreter& in_;
+    int vectorDepth_ = 0; // inside <...>, '>' closes the vector instead of comparing
+
+    Numeric ternary();
+    Numeric logicalOr();
+    Numeric logicalAnd();
+    Numeric relational();
+    Numeric multiplicative();
+    Numeric unary();
+    Numeric postfix();
+    Numeric primary();
+    Numeric vectorLiteral(const Token& open);
+    Numeric identifierValue(const Token& t);
+    std::vector<Numeric> arguments(const Token& fn, std::size_t minCount, std::size_t maxCount);
+};
+
+// Element-wise arithmetic with POV-Ray's promotion rules.
+Numeric combine(const Numeric& a, const Numeric& b, char op, Interpreter& in, const Token& at);
+Numeric promoteToSize(const Numeric& n, int size);
+Colour toColour(const Numeric& n);
+Numeric fromColour(const Colour& c);
+
+} // namespace pencil::sdl

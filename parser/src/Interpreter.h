@@ -1,0 +1,173 @@
+#pragma once
+// The interpreter of the scene language. Directives (#declare, #if, #while, #macro, ...) are
+// executed inside the token fetch, as POV-Ray does, so they may appear anywhere between tokens;
+// but loops and macro calls jump within the cached token vectors instead of re-reading text.
+#include "SourceCache.h"
+#include "Value.h"
+
+#include "pencil/parser/Parser.h"
+
+#include <chrono>
+#include <ostream>
+#include <set>
+#include <unordered_map>
+
+namespace pencil::sdl {
+
+class Interpreter {
+public:
+    explicit Interpreter(const ParseOptions& options);
+    Scene run(std::uint32_t mainFile);
+    SourceCache& sources() { return sources_; }
+    [[noreturn]] void lexFailure(const LexError& e);
+
+    // ---- token stream (TokenStream.cpp) ----
+    Token next();                  // the next token after executing directives and expanding macros
+    void unget(const Token& t);    // push back a token obtained from next()
+    Token lookahead();             // what next() would return, without running side effects
+    bool accept(Punct p);          // consume p if it comes next
+    bool acceptKeyword(Keyword k); // consume k if it comes next
+    Token expect(Punct p, const char* context);
+    Token expectKeyword(Keyword k, const char* context);
+
+    // ---- diagnostics (Diagnostics.cpp) ----
+    SourceLocation locationOf(const Token& t) const;
+    std::string describe(const Token& t) const; // "'sphere'", "number 3", "end of file"
+    const std::string& spelling(const Token& t) const { return interner_.name(t.symbol); }
+    [[noreturn]] void error(const Token& at, const std::string& message);
+    [[noreturn]] void error(const SourceLocation& at, const std::string& message);
+    void warning(const Token& at, const std::string& message);
+    void warning(const SourceLocation& at, const std::string& message);
+    [[noreturn]] void unexpected(const Token& t, const char* expected);
+    void unsupported(const Token& at, const std::string& feature); // error, or warning when skipping
+    std::string suggestIdentifier(const std::string& name) const;
+
+    // ---- symbols ----
+    std::shared_ptr<Symbol> lookup(std::uint32_t name) const;
+    std::shared_ptr<Symbol> lookupChecked(const Token& ident);
+    void declare(std::uint32_t name, Value value, bool local, const Token& at);
+
+    // ---- expressions (Expressions.cpp, Builtins.cpp, Strings.cpp) ----
+    Numeric parseNumeric();        // a full expression (float, vector or colour)
+    double parseFloat();
+    Vec3 parseVector3();
+    Colour parseColour();          // colour keywords, expressions, component modifiers
+    std::string parseString();
+    Value parseRValue(bool allowObjects = true); // any value (for #declare and macro arguments)
+    bool isStringStart(const Token& t);
+
+    // ---- scene items (SceneItems.cpp, Objects.cpp, Materials.cpp) ----
+    std::shared_ptr<ObjectNode> parseObject(const Token& keyword);
+    bool isObjectStart(const Token& t);
+    std::shared_ptr<const TextureItem> parseTexture(const Token& kw);
+    std::shared_ptr<const PigmentItem> parsePigment(const Token& kw);
+    std::shared_ptr<const FinishItem> parseFinish(const Token& kw);
+    std::shared_ptr<const InteriorItem> parseInterior(const Token& kw);
+    std::shared_ptr<const MaterialItem> parseMaterial(const Token& kw);
+    std::shared_ptr<const Camera> parseCamera(const Token& kw);
+    std::shared_ptr<const LightItem> parseLight(const Token& kw);
+    std::shared_ptr<const Transform> parseTransformBlock(const Token& kw);
+    bool parseTransformModifier(const Token& t, Transform& out); // translate/rotate/scale/matrix/transform
+    void skipBlock(const Token& open);      // skip a balanced { } block (directives still run)
+    void skipUnsupportedItem(const Token& kw); // keyword [args] { ... }
+
+    const ParseOptions& options() const { return options_; }
+    Interner& interner() { return interner_; }
+    std::ostream& messages() { return *messages_; }
+    double languageVersion() const { return languageVersion_; }
+
+private:
+    friend class ExpressionParser;
+
+    // A conditional or loop open in a frame.
+    struct Block {
+        enum Kind { If, While, For, Switch, Case } kind;
+        Token where;
+        std::size_t conditionPos = 0; // While: first token of "(cond)"; For: first body token
+        std::size_t endPos = 0;       // position after the matching #end, once known (0: unknown)
+        std::uint64_t iterations = 0;
+        std::uint32_t forVar = 0;
+        double forEnd = 0, forStep = 1;
+        double switchValue = 0;
+    };
+    // A stretch of tokens being read: a file, a macro body, a function body.
+    struct Frame {
+        enum Kind { File, Macro, FunctionBody } kind;
+        std::uint32_t file;
+        std::size_t pos, end;
+        std::vector<Block> blocks;
+        Token callSite;           // #include or macro call that opened it
+        bool hasCallSite = false;
+        std::uint32_t macroName = 0;
+        std::size_t scopeDepth;   // symbol scopes to drop when the frame ends
+    };
+    using Scope = std::unordered_map<std::uint32_t, std::shared_ptr<Symbol>>;
+
+    const Token& rawAt(std::size_t ahead = 0) const; // raw token in the current frame
+    Token rawNext();
+    bool frameEnded();   // at the end of the current frame: pop it if it is a file; true if popped
+    void runDirective(const Token& hash);
+    bool isSafeInLookahead(const Token& directive) const;
+    void invokeMacro(const Token& name, const MacroDef& m);
+    void includeFile(const Token& directive);
+    void directiveDeclare(const Token& d, bool local);
+    void directiveIf(const Token& d);
+    void directiveIfdef(const Token& d, bool wantDefined);
+    void directiveWhile(const Token& d);
+    void directiveFor(const Token& d);
+    void directiveSwitch(const Token& d);
+    void directiveEnd(const Token& d);
+    void directiveMacro(const Token& d);
+    void directiveVersion(const Token& d);
+    void directiveMessage(const Token& d);
+    void directiveDefault(const Token& d);
+    bool parseCondition(const Token& d); // "(expr)" -> truth
+    // Skips tokens of the current frame to the matching #else/#elseif/#end (stopAtElse) or #end.
+    // Returns the directive it stopped at (already consumed).
+    Token skipConditional(const Token& from, bool stopAtElse, bool stopAtCase);
+    void enterElseBranches(const Token& from); // after a false #if: find the branch to take
+    void checkIterations(Block& b);
+    std::vector<int> parseArrayDims(const Token& at);
+    void assignArrayElement(const Token& nameTok, const std::shared_ptr<Symbol>& sym, bool local);
+
+    // scene statements
+    void parseStatement(const Token& t);
+    void addTopLevelObject(const std::shared_ptr<ObjectNode>& node, const Token& at);
+    void parseGlobalSettings(const Token& kw);
+    void parseBackground(const Token& kw);
+    std::shared_ptr<const Object> freeze(const ObjectNode& node, const std::shared_ptr<const Texture>& inherited,
+                                         const std::shared_ptr<const Interior>& inheritedInterior);
+    bool reportUnsupported(const UnsupportedList& list, const Token& usedAt);
+    void collectUnsupported(const ObjectNode& node, UnsupportedList& out) const;
+    void collectLights(const ObjectNode& node);
+
+    ParseOptions options_;
+    std::ostream* messages_;
+    Interner interner_;
+    SourceCache sources_;
+    std::vector<Frame> frames_;
+    std::vector<Token> pushback_;
+    std::vector<Scope> scopes_;
+    std::set<std::string> warningsShown_;
+    int macroDepth_ = 0;
+    int includeDepth_ = 0;
+    double languageVersion_ = 3.62;
+    bool versionSet_ = false;
+    Token eofToken_;
+    Token currentFunctionEnd_;
+
+public:
+    // State visible to item parsers.
+    Scene scene_;
+    bool cameraSeen_ = false;
+    std::shared_ptr<const TextureItem> defaultTexture_;
+    std::shared_ptr<const FinishItem> defaultFinish_;
+    std::shared_ptr<const PigmentItem> defaultPigment_;
+    // Function evaluation: parameter bindings of the innermost function call.
+    std::vector<std::unordered_map<std::uint32_t, Numeric>> functionArgs_;
+    Value evaluateFunction(const FunctionDef& f, const std::vector<Numeric>& args, const Token& at);
+    std::uint32_t randomState(int stream) const;
+    std::vector<std::uint32_t> randomStreams_;
+};
+
+} // namespace pencil::sdl

@@ -1,0 +1,62 @@
+#pragma once
+// Reserved words of the scene language that this parser understands. Any other POV-Ray
+// reserved word is lexed as kw_unsupported (keeping its text), so that using it gives a
+// precise "unsupported feature" error instead of "undeclared identifier".
+#include <cstdint>
+#include <string_view>
+
+namespace pencil::sdl {
+
+#define PENCIL_KEYWORDS(X)                                                                               \
+    /* directives */                                                                                    \
+    X(declare) X(local) X(undef) X(if) X(ifdef) X(ifndef) X(else) X(elseif) X(end) X(while) X(for)       \
+    X(switch) X(case) X(range) X(break) X(macro) X(include) X(version) X(debug) X(warning) X(error)     \
+    X(default)                                                                                          \
+    /* language */                                                                                      \
+    X(array) X(dimension_size) X(dimensions) X(defined) X(optional) X(function) X(internal)             \
+    X(deprecated) X(once) X(mixed)                                                                      \
+    /* constants */                                                                                     \
+    X(x) X(y) X(z) X(t) X(u) X(v) X(pi) X(tau) X(true) X(false) X(on) X(off) X(yes) X(no) X(clock)         \
+    X(clock_delta) X(clock_on) X(initial_clock) X(final_clock) X(initial_frame) X(final_frame)            \
+    X(frame_number) X(image_width) X(image_height)                                                    \
+    /* float functions */                                                                               \
+    X(sin) X(cos) X(tan) X(asin) X(acos) X(atan) X(atan2) X(sinh) X(cosh) X(tanh) X(asinh) X(acosh)       \
+    X(atanh) X(sqrt) X(pow) X(exp) X(log) X(ln) X(abs) X(min) X(max) X(mod) X(div) X(int) X(floor)        \
+    X(ceil) X(radians) X(degrees) X(select) X(vlength) X(vnormalize) X(vdot) X(vcross) X(vrotate)        \
+    X(vaxis_rotate) X(seed) X(rand) X(bitwise_and) X(bitwise_or) X(bitwise_xor) X(strcmp) X(strlen)      \
+    X(substr) X(chr) X(val) X(concat) X(str) X(vstr) X(asc) X(strupr) X(strlwr) X(file_exists)          \
+    X(min_extent) X(max_extent) X(prod) X(sum) X(vturbulence)                                            \
+    /* colours */                                                                                       \
+    X(color) X(colour) X(rgb) X(rgbf) X(rgbt) X(rgbft) X(srgb) X(srgbf) X(srgbt) X(srgbft) X(red)         \
+    X(green) X(blue) X(filter) X(transmit) X(gray) X(grey)                                              \
+    /* scene */                                                                                         \
+    X(camera) X(perspective) X(location) X(look_at) X(direction) X(up) X(right) X(sky) X(angle)          \
+    X(light_source) X(spotlight) X(point_at) X(radius) X(falloff) X(tightness) X(parallel)              \
+    X(shadowless) X(fade_distance) X(fade_power) X(fade_color) X(fade_colour) X(background)              \
+    X(global_settings) X(assumed_gamma) X(max_trace_level) X(adc_bailout) X(ambient_light)              \
+    X(charset) X(ascii) X(utf8) X(sys) X(noise_generator)                                               \
+    /* objects */                                                                                       \
+    X(sphere) X(plane) X(box) X(cylinder) X(cone) X(open) X(quadric) X(union) X(intersection)           \
+    X(difference) X(merge) X(object) X(clipped_by) X(bounded_by) X(inverse) X(hollow) X(no_shadow)       \
+    X(split_union) X(sturm)                                                                             \
+    /* transforms */                                                                                    \
+    X(translate) X(rotate) X(scale) X(matrix) X(transform)                                              \
+    /* materials */                                                                                     \
+    X(texture) X(pigment) X(checker) X(finish) X(ambient) X(diffuse) X(brilliance) X(phong)              \
+    X(phong_size) X(specular) X(roughness) X(metallic) X(reflection) X(fresnel) X(exponent)             \
+    X(conserve_energy) X(emission) X(interior) X(ior) X(material) X(quick_color) X(quick_colour)        \
+    X(reflection_exponent)
+
+enum Keyword : std::uint16_t {
+#define PENCIL_KEYWORD_ENUM(name) kw_##name,
+    PENCIL_KEYWORDS(PENCIL_KEYWORD_ENUM)
+#undef PENCIL_KEYWORD_ENUM
+        kw_unsupported, // a POV-Ray reserved word outside the supported set
+    kw_count
+};
+
+// Returns kw_count when `word` is not a reserved word at all (an identifier).
+Keyword lookupKeyword(std::string_view word);
+std::string_view keywordName(Keyword k);
+
+} // namespace pencil::sdl

@@ -1,0 +1,364 @@
+// texture, pigment, finish, interior and material blocks. Unsupported features inside them are
+// recorded, not reported: a declaration in an include file may never be used, and the error
+// belongs where a scene object uses it.
+#include "ExpressionParser.h"
+
+namespace pencil::sdl {
+
+namespace {
+
+bool startsNumeric(Interpreter& in, const Token& t) {
+    switch (t.kind) {
+    case TokenKind::Number: return true;
+    case TokenKind::Punct:
+        return t.is(Punct::LParen) || t.is(Punct::Less) || t.is(Punct::Minus) || t.is(Punct::Plus) ||
+               t.is(Punct::Bang);
+    case TokenKind::Identifier: {
+        auto sym = in.lookup(t.symbol);
+        if (!sym) return false;
+        return std::holds_alternative<Numeric>(sym->value) ||
+               std::holds_alternative<std::shared_ptr<const FunctionDef>>(sym->value) ||
+               std::holds_alternative<std::shared_ptr<ArrayValue>>(sym->value);
+    }
+    case TokenKind::Keyword:
+        switch (t.keyword) {
+        case kw_x: case kw_y: case kw_z: case kw_t: case kw_u: case kw_v: case kw_pi: case kw_tau:
+        case kw_true: case kw_false: case kw_on: case kw_off: case kw_yes: case kw_no: case kw_clock:
+        case kw_clock_delta: case kw_image_width: case kw_image_height: case kw_version:
+        case kw_sin: case kw_cos: case kw_tan: case kw_asin: case kw_acos: case kw_atan: case kw_atan2:
+        case kw_sqrt: case kw_pow: case kw_exp: case kw_log: case kw_ln: case kw_abs: case kw_min:
+        case kw_max: case kw_mod: case kw_div: case kw_int: case kw_floor: case kw_ceil: case kw_radians:
+        case kw_degrees: case kw_select: case kw_vlength: case kw_vnormalize: case kw_vdot: case kw_vcross:
+        case kw_vrotate: case kw_vaxis_rotate: case kw_rand: case kw_seed: case kw_strlen: case kw_strcmp:
+        case kw_val: case kw_asc: case kw_dimension_size: case kw_dimensions: case kw_defined:
+        case kw_rgb: case kw_rgbf: case kw_rgbt: case kw_rgbft: case kw_srgb: case kw_srgbf: case kw_srgbt:
+        case kw_srgbft: case kw_color: case kw_colour: case kw_red: case kw_green: case kw_blue:
+        case kw_filter: case kw_transmit: case kw_min_extent: case kw_max_extent:
+            return true;
+        default: return false;
+        }
+    default: return false;
+    }
+}
+
+Rgb rgbOf(const Colour& c) { return c.rgb(); }
+
+} // namespace
+
+bool startsNumericValue(Interpreter& in, const Token& t) { return startsNumeric(in, t); }
+
+void Interpreter::skipBlock(const Token& open) {
+    int depth = 1;
+    while (depth > 0) {
+        Token t = next();
+        if (t.kind == TokenKind::EndOfInput) error(open, "unclosed '{' (the matching '}' is missing)");
+        if (t.is(Punct::LBrace)) ++depth;
+        else if (t.is(Punct::RBrace)) --depth;
+    }
+}
+
+void Interpreter::skipUnsupportedItem(const Token& kw) {
+    (void)kw;
+    if (lookahead().is(Punct::LBrace)) {
+        Token lb = next();
+        skipBlock(lb);
+        return;
+    }
+    // Keyword arguments without braces ("caustics 0.5", "area_light <1,0,0>, <0,0,1>, 4, 4").
+    if (startsNumeric(*this, lookahead()) || isStringStart(lookahead())) {
+        parseRValue(false);
+        while (accept(Punct::Comma)) parseRValue(false);
+    }
+}
+
+namespace {
+void record(UnsupportedList& list, Interpreter& in, const Token& t, const std::string& what) {
+    list.push_back(Unsupported{what, in.locationOf(t)});
+}
+} // namespace
+
+std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
+    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    auto p = std::make_shared<PigmentItem>();
+    p->value = defaultTexture_->value.pigment;
+    bool first = true;
+    for (;; first = false) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        Transform tr;
+        if (parseTransformModifier(t, tr)) {
+            p->value.transform = p->value.transform.then(tr);
+            continue;
+        }
+        if (first && t.kind == TokenKind::Identifier) {
+            auto sym = lookupChecked(t);
+            if (auto* pig = std::get_if<std::shared_ptr<const PigmentItem>>(&sym->value)) {
+                *p = **pig;
+                continue;
+            }
+        }
+        if (first && startsNumeric(*this, t)) {
+            unget(t);
+            p->value = Pigment{};
+            p->value.kind = Pigment::Kind::Solid;
+            p->value.colour = parseColour();
+            continue;
+        }
+        if (t.is(kw_checker)) {
+            Transform keep = p->value.transform;
+            p->value = Pigment{};
+            p->value.transform = keep;
+            p->value.kind = Pigment::Kind::Checker;
+            for (int i = 0; i < 2; ++i) {
+                Token n = lookahead();
+                if (n.is(kw_pigment)) {
+                    Token pk = next();
+                    auto sub = parsePigment(pk);
+                    if (sub->value.kind != Pigment::Kind::Solid || !sub->value.transform.isIdentity())
+                        record(p->unsupported, *this, pk, "checker of patterned pigments");
+                    p->value.checker[i] = sub->value.colour;
+                } else if (startsNumeric(*this, n)) {
+                    p->value.checker[i] = parseColour();
+                } else {
+                    break;
+                }
+                accept(Punct::Comma);
+            }
+            continue;
+        }
+        if (t.is(kw_quick_color) || t.is(kw_quick_colour)) {
+            parseColour(); // only used by POV-Ray's quality settings below 6
+            continue;
+        }
+        if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+            record(p->unsupported, *this, t, spelling(t) + " in a pigment");
+            skipBlock(lb);
+            return p;
+        }
+        if (t.is(kw_pigment)) {
+            // pigment { pigment_id } written with the keyword (rare but valid for maps); not supported
+            record(p->unsupported, *this, t, "nested pigment");
+            skipBlock(lb);
+            return p;
+        }
+        unexpected(t, "a colour, checker, a transform or '}' in the pigment");
+    }
+    return p;
+}
+
+std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
+    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    auto f = std::make_shared<FinishItem>();
+    f->value = defaultTexture_->value.finish;
+    Finish& fin = f->value;
+    bool first = true;
+    for (;; first = false) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        if (first && t.kind == TokenKind::Identifier) {
+            auto sym = lookupChecked(t);
+            if (auto* id = std::get_if<std::shared_ptr<const FinishItem>>(&sym->value)) {
+                *f = **id;
+                continue;
+            }
+            error(t, "expected a finish identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+        }
+        if (t.kind != TokenKind::Keyword) unexpected(t, "a finish item or '}'");
+        switch (t.keyword) {
+        case kw_ambient: fin.ambient = rgbOf(parseColour()); break;
+        case kw_emission: fin.emission = rgbOf(parseColour()); break;
+        case kw_diffuse:
+            fin.diffuse = parseFloat();
+            if (accept(Punct::Comma)) {
+                parseFloat();
+                record(f->unsupported, *this, t, "diffuse backside illumination");
+            }
+            break;
+        case kw_brilliance: fin.brilliance = parseFloat(); break;
+        case kw_phong: fin.phong = parseFloat(); break;
+        case kw_phong_size: fin.phongSize = parseFloat(); break;
+        case kw_specular: fin.specular = parseFloat(); break;
+        case kw_roughness: {
+            Token at = lookahead();
+            fin.roughness = parseFloat();
+            if (fin.roughness <= 0.0) error(at, "roughness must be positive");
+            break;
+        }
+        case kw_metallic: fin.metallic = startsNumeric(*this, lookahead()) ? parseFloat() : 1.0; break;
+        case kw_conserve_energy:
+            fin.conserveEnergy = startsNumeric(*this, lookahead()) ? parseFloat() != 0.0 : true;
+            break;
+        case kw_reflection_exponent: fin.reflectionExponent = parseFloat(); break;
+        case kw_reflection: {
+            if (!lookahead().is(Punct::LBrace)) {
+                Rgb c = rgbOf(parseColour());
+                fin.reflectionMin = fin.reflectionMax = c;
+                fin.reflectionFalloff = 1.0;
+                break;
+            }
+            Token rb = next();
+            bool second = false;
+            if (startsNumeric(*this, lookahead())) {
+                Rgb c1 = rgbOf(parseColour());
+                fin.reflectionMin = fin.reflectionMax = c1;
+                accept(Punct::Comma);
+                if (startsNumeric(*this, lookahead())) {
+                    fin.reflectionMax = rgbOf(parseColour());
+                    second = true;
+                }
+            }
+            for (;;) {
+                Token m = next();
+                if (m.is(Punct::RBrace)) break;
+                if (m.is(kw_fresnel)) fin.fresnel = startsNumeric(*this, lookahead()) ? parseFloat() != 0.0 : true;
+                else if (m.is(kw_falloff)) fin.reflectionFalloff = parseFloat();
+                else if (m.is(kw_exponent)) fin.reflectionExponent = parseFloat();
+                else if (m.is(kw_metallic))
+                    fin.reflectionMetallic = startsNumeric(*this, lookahead()) ? parseFloat() : 1.0;
+                else if (m.kind == TokenKind::Keyword && m.keyword == kw_unsupported) {
+                    record(f->unsupported, *this, m, spelling(m) + " in reflection");
+                    skipUnsupportedItem(m);
+                } else
+                    unexpected(m, "fresnel, falloff, exponent, metallic or '}' in reflection");
+            }
+            // fresnel with a single colour: that colour is the maximum, the minimum is 0.
+            if (fin.fresnel && !second) fin.reflectionMin = Rgb::Zero();
+            (void)rb;
+            break;
+        }
+        case kw_unsupported:
+            record(f->unsupported, *this, t, spelling(t) + " in a finish");
+            skipUnsupportedItem(t);
+            break;
+        default: unexpected(t, "a finish item or '}'");
+        }
+    }
+    (void)lb;
+    return f;
+}
+
+std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) {
+    expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    auto in = std::make_shared<InteriorItem>();
+    Interior& i = in->value;
+    bool first = true;
+    for (;; first = false) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        if (first && t.kind == TokenKind::Identifier) {
+            auto sym = lookupChecked(t);
+            if (auto* id = std::get_if<std::shared_ptr<const InteriorItem>>(&sym->value)) {
+                *in = **id;
+                continue;
+            }
+            error(t, "expected an interior identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+        }
+        if (t.is(kw_ior)) {
+            Token at = lookahead();
+            i.ior = parseFloat();
+            if (i.ior <= 0.0) error(at, "ior must be positive");
+        } else if (t.is(kw_fade_distance)) {
+            i.fadeDistance = parseFloat();
+        } else if (t.is(kw_fade_power)) {
+            i.fadePower = parseFloat();
+        } else if (t.is(kw_fade_color) || t.is(kw_fade_colour)) {
+            i.fadeColour = parseColour().rgb();
+        } else if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+            record(in->unsupported, *this, t, spelling(t) + " in an interior");
+            skipUnsupportedItem(t);
+        } else {
+            unexpected(t, "ior, fade_distance, fade_power, fade_color or '}' in the interior");
+        }
+    }
+    return in;
+}
+
+std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
+    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    auto tex = std::make_shared<TextureItem>(*defaultTexture_);
+    bool first = true;
+    for (;; first = false) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        Transform tr;
+        if (parseTransformModifier(t, tr)) {
+            tex->value.pigment.transform = tex->value.pigment.transform.then(tr);
+            continue;
+        }
+        if (first && t.kind == TokenKind::Identifier) {
+            auto sym = lookupChecked(t);
+            if (auto* id = std::get_if<std::shared_ptr<const TextureItem>>(&sym->value)) {
+                *tex = **id;
+                continue;
+            }
+            error(t, "expected a texture identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+        }
+        if (t.is(kw_pigment)) {
+            auto p = parsePigment(t);
+            tex->value.pigment = p->value;
+            tex->unsupported.insert(tex->unsupported.end(), p->unsupported.begin(), p->unsupported.end());
+        } else if (t.is(kw_finish)) {
+            auto f = parseFinish(t);
+            tex->value.finish = f->value;
+            tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
+        } else if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+            record(tex->unsupported, *this, t, spelling(t) + " in a texture");
+            skipUnsupportedItem(t);
+        } else if (t.is(kw_checker)) {
+            record(tex->unsupported, *this, t, "texture patterns (checker of textures)");
+            skipBlock(lb);
+            return tex;
+        } else {
+            unexpected(t, "pigment, finish, a transform or '}' in the texture");
+        }
+    }
+    return tex;
+}
+
+std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) {
+    expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    auto m = std::make_shared<MaterialItem>();
+    bool first = true;
+    for (;; first = false) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        Transform tr;
+        if (parseTransformModifier(t, tr)) {
+            if (m->texture) {
+                auto tex = std::make_shared<TextureItem>(*m->texture);
+                tex->value.pigment.transform = tex->value.pigment.transform.then(tr);
+                m->texture = tex;
+            }
+            continue;
+        }
+        if (first && t.kind == TokenKind::Identifier) {
+            auto sym = lookupChecked(t);
+            if (auto* id = std::get_if<std::shared_ptr<const MaterialItem>>(&sym->value)) {
+                *m = **id;
+                continue;
+            }
+            error(t, "expected a material identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+        }
+        if (t.is(kw_texture)) {
+            auto tex = parseTexture(t);
+            if (m->texture) {
+                auto layered = std::make_shared<TextureItem>(*tex);
+                layered->unsupported.push_back(Unsupported{"layered textures", locationOf(t)});
+                tex = layered;
+            }
+            m->texture = tex;
+        } else if (t.is(kw_interior)) {
+            m->interior = parseInterior(t);
+        } else if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+            auto tex = std::make_shared<TextureItem>(m->texture ? *m->texture : *defaultTexture_);
+            record(tex->unsupported, *this, t, spelling(t) + " in a material");
+            m->texture = tex;
+            skipUnsupportedItem(t);
+        } else {
+            unexpected(t, "texture, interior, a transform or '}' in the material");
+        }
+    }
+    return m;
+}
+
+} // namespace pencil::sdl

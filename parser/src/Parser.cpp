@@ -1,0 +1,106 @@
+// parseScene(): sets up the interpreter, runs the main file, returns the immutable Scene.
+#include "ExpressionParser.h"
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <regex>
+
+namespace pencil {
+namespace sdl {
+
+Interpreter::Interpreter(const ParseOptions& options)
+    : options_(options), messages_(options.messages ? options.messages : &std::cerr), sources_(interner_) {
+    auto tex = std::make_shared<TextureItem>();
+    tex->value.pigment.colour = Colour{}; // POV-Ray's default pigment is black
+    defaultTexture_ = tex;
+}
+
+namespace {
+
+// "// -w320 -h240" in the first lines: the intended image size (POV-Ray distribution convention).
+void readHeaderSize(const std::string& text, Scene& scene) {
+    static const std::regex width(R"([-+][wW](\d+))"), height(R"([-+][hH](\d+))");
+    std::size_t pos = 0;
+    for (int line = 0; line < 40 && pos < text.size(); ++line) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        std::string l = text.substr(pos, end - pos);
+        pos = end + 1;
+        auto c = l.find("//");
+        if (c == std::string::npos) continue;
+        std::string comment = l.substr(c + 2);
+        std::smatch m;
+        if (!scene.headerWidth && std::regex_search(comment, m, width)) scene.headerWidth = std::stoi(m[1]);
+        if (!scene.headerHeight && std::regex_search(comment, m, height)) scene.headerHeight = std::stoi(m[1]);
+        if (scene.headerWidth && scene.headerHeight) return;
+    }
+}
+
+} // namespace
+
+Scene Interpreter::run(std::uint32_t mainFile) {
+    auto start = std::chrono::steady_clock::now();
+    scopes_.emplace_back(); // the global table; the main file writes #local here too
+    Token at;
+    at.file = mainFile;
+    at.line = 1;
+    at.column = 1;
+    for (const auto& [name, value] : options_.declares) {
+        Value v;
+        char* end = nullptr;
+        double d = std::strtod(value.c_str(), &end);
+        if (!value.empty() && end && *end == '\0') v = Numeric::scalar(d);
+        else if (value.size() >= 2 && value.front() == '"' && value.back() == '"') v = value.substr(1, value.size() - 2);
+        else v = value;
+        declare(interner_.intern(name), std::move(v), false, at);
+    }
+    const SourceFile& f = sources_.file(mainFile);
+    frames_.push_back(Frame{Frame::File, mainFile, 0, f.tokens.size() - 1, {}, Token{}, false, 0, 1});
+    scene_.sourceFile = f.displayName;
+    readHeaderSize(f.text, scene_);
+    for (;;) {
+        Token t = next();
+        if (t.kind == TokenKind::EndOfInput) {
+            if (frames_.size() == 1) break;
+            error(t, "unexpected end of a function body");
+        }
+        parseStatement(t);
+    }
+    scene_.settings.languageVersion = languageVersion_;
+    scene_.settings.versionSet = versionSet_;
+    if (!versionSet_)
+        warning(SourceLocation{f.internedName, 1, 1},
+                "no #version directive: POV-Ray 3.7 treats the scene as version 3.62 (legacy lighting)");
+    scene_.parseSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return std::move(scene_);
+}
+
+} // namespace sdl
+
+namespace {
+Scene runParser(const ParseOptions& options, const std::function<std::uint32_t(sdl::Interpreter&)>& load) {
+    sdl::Interpreter interp(options);
+    std::uint32_t index;
+    try {
+        index = load(interp);
+    } catch (const sdl::LexError& e) {
+        interp.lexFailure(e);
+    }
+    try {
+        return interp.run(index);
+    } catch (const sdl::LexError& e) {
+        interp.lexFailure(e);
+    }
+}
+} // namespace
+
+Scene parseScene(const std::string& path, const ParseOptions& options) {
+    return runParser(options, [&](sdl::Interpreter& in) { return in.sources().load(path, path); });
+}
+
+Scene parseSceneText(const std::string& text, const std::string& name, const ParseOptions& options) {
+    return runParser(options, [&](sdl::Interpreter& in) { return in.sources().loadText(text, name, name); });
+}
+
+} // namespace pencil

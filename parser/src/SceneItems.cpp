@@ -1,0 +1,314 @@
+// Top-level scene statements: camera, light_source, background, global_settings, objects;
+// and the freezing of parse-time objects into the immutable Scene.
+#include "ExpressionParser.h"
+
+#include <cmath>
+
+namespace pencil::sdl {
+
+bool startsNumericValue(Interpreter& in, const Token& t);
+
+std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
+    expect(Punct::LBrace, "after 'camera'");
+    auto cam = std::make_shared<Camera>();
+    cam->location = locationOf(kw);
+    // POV-Ray parses every modifier first, then applies them in a fixed order.
+    std::optional<Vec3> right, direction, up, sky, location, lookAt;
+    std::optional<double> angle;
+    Transform transforms;
+    bool any = false;
+    bool first = true;
+    for (;; first = false) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        if (first && t.kind == TokenKind::Identifier) {
+            auto sym = lookupChecked(t);
+            auto* c = std::get_if<std::shared_ptr<const Camera>>(&sym->value);
+            if (!c) error(t, "'" + spelling(t) + "' is " + typeName(sym->value) + ", not a camera");
+            *cam = **c;
+            continue;
+        }
+        Transform tr;
+        if (parseTransformModifier(t, tr)) {
+            transforms = transforms.then(tr);
+            any = true;
+            continue;
+        }
+        if (t.kind != TokenKind::Keyword) unexpected(t, "a camera modifier or '}'");
+        switch (t.keyword) {
+        case kw_perspective: break;
+        case kw_location: location = parseVector3(); break;
+        case kw_look_at: lookAt = parseVector3(); break;
+        case kw_direction: direction = parseVector3(); break;
+        case kw_up: up = parseVector3(); break;
+        case kw_right: right = parseVector3(); break;
+        case kw_sky: sky = parseVector3(); break;
+        case kw_angle: {
+            Token at = lookahead();
+            angle = parseFloat();
+            if (*angle <= 0.0 || *angle >= 180.0) error(at, "perspective camera angle must lie in (0, 180)");
+            break;
+        }
+        case kw_unsupported:
+            unsupported(t, spelling(t) + " camera");
+            skipUnsupportedItem(t);
+            break;
+        default: unexpected(t, "a camera modifier or '}'");
+        }
+        any = true;
+    }
+    (void)any;
+    if (right) cam->right = *right;
+    if (direction) cam->direction = *direction;
+    if (angle) {
+        double len = cam->right.norm() / (2.0 * std::tan(*angle * M_PI / 360.0));
+        cam->direction = cam->direction.normalized() * len;
+    }
+    if (up) cam->up = *up;
+    if (sky) cam->sky = *sky;
+    if (location) cam->position = *location;
+    if (lookAt) {
+        double dl = cam->direction.norm(), ul = cam->up.norm(), rl = cam->right.norm();
+        double handed = cam->up.cross(cam->direction).dot(cam->right);
+        Vec3 d = *lookAt - cam->position;
+        if (d.norm() == 0.0) error(kw, "camera look_at equals its location");
+        d.normalize();
+        Vec3 r = cam->sky.cross(d);
+        if (r.norm() < 1e-10) {
+            warning(kw, "camera looks along its sky vector; keeping the previous right vector");
+            r = cam->right.normalized();
+        } else {
+            r.normalize();
+        }
+        Vec3 u = d.cross(r);
+        cam->direction = d * dl;
+        cam->right = r * (handed > 0 ? rl : -rl);
+        cam->up = u * ul;
+    }
+    if (!transforms.isIdentity()) {
+        cam->position = transforms.point(cam->position);
+        cam->direction = transforms.vector(cam->direction);
+        cam->up = transforms.vector(cam->up);
+        cam->right = transforms.vector(cam->right);
+        cam->sky = transforms.vector(cam->sky);
+    }
+    return cam;
+}
+
+std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
+    expect(Punct::LBrace, "after 'light_source'");
+    auto item = std::make_shared<LightItem>();
+    LightSource& l = item->light;
+    l.location = locationOf(kw);
+    Token first = next();
+    bool fromId = false;
+    if (first.kind == TokenKind::Identifier) {
+        auto sym = lookupChecked(first);
+        if (auto* li = std::get_if<std::shared_ptr<const LightItem>>(&sym->value)) {
+            *item = **li;
+            fromId = true;
+        }
+    }
+    if (!fromId) {
+        unget(first);
+        l.position = parseVector3();
+        accept(Punct::Comma);
+        l.colour = parseColour().rgb();
+    }
+    for (;;) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        Transform tr;
+        if (parseTransformModifier(t, tr)) {
+            l.position = tr.point(l.position);
+            l.pointAt = tr.point(l.pointAt);
+            continue;
+        }
+        if (t.kind != TokenKind::Keyword) unexpected(t, "a light_source modifier or '}'");
+        switch (t.keyword) {
+        case kw_color:
+        case kw_colour:
+        case kw_rgb:
+        case kw_rgbf:
+        case kw_rgbt:
+        case kw_rgbft:
+        case kw_srgb:
+            unget(t);
+            l.colour = parseColour().rgb();
+            break;
+        case kw_spotlight: l.spotlight = true; break;
+        case kw_parallel: l.parallel = true; break;
+        case kw_shadowless: l.shadowless = true; break;
+        case kw_point_at: l.pointAt = parseVector3(); break;
+        case kw_radius: l.radius = parseFloat(); break;
+        case kw_falloff: l.falloff = parseFloat(); break;
+        case kw_tightness: l.tightness = parseFloat(); break;
+        case kw_fade_distance: l.fadeDistance = parseFloat(); break;
+        case kw_fade_power: l.fadePower = parseFloat(); break;
+        case kw_cylinder: {
+            item->unsupported.push_back(Unsupported{"cylinder light_source", locationOf(t)});
+            break;
+        }
+        case kw_unsupported:
+            item->unsupported.push_back(Unsupported{spelling(t) + " in a light_source", locationOf(t)});
+            skipUnsupportedItem(t);
+            break;
+        default: unexpected(t, "a light_source modifier or '}'");
+        }
+    }
+    return item;
+}
+
+void Interpreter::parseGlobalSettings(const Token& kw) {
+    expect(Punct::LBrace, "after 'global_settings'");
+    Settings& s = scene_.settings;
+    for (;;) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        if (t.kind != TokenKind::Keyword) unexpected(t, "a global setting or '}'");
+        switch (t.keyword) {
+        case kw_assumed_gamma: {
+            Token at = lookahead();
+            double g = parseFloat();
+            if (g <= 0.0) error(at, "assumed_gamma must be positive");
+            s.assumedGamma = g;
+            break;
+        }
+        case kw_max_trace_level: {
+            Token at = lookahead();
+            double v = parseFloat();
+            if (v < 1 || v > 256) error(at, "max_trace_level must lie in 1..256");
+            s.maxTraceLevel = static_cast<int>(v);
+            break;
+        }
+        case kw_adc_bailout: {
+            Token at = lookahead();
+            s.adcBailout = parseFloat();
+            if (s.adcBailout < 0.0) error(at, "adc_bailout must not be negative");
+            break;
+        }
+        case kw_ambient_light: s.ambientLight = parseColour().rgb(); break;
+        case kw_charset: {
+            Token c = next();
+            if (!c.is(kw_ascii) && !c.is(kw_utf8) && !c.is(kw_sys)) unexpected(c, "ascii, utf8 or sys");
+            break;
+        }
+        case kw_noise_generator: parseFloat(); break; // only affects noise patterns, which are unsupported
+        case kw_unsupported: {
+            std::string name = spelling(t);
+            // Settings that change nothing for the supported feature set.
+            if (name == "number_of_waves" || name == "max_intersections" || name == "irid_wavelength" ||
+                name == "hf_gray_16") {
+                skipUnsupportedItem(t);
+                break;
+            }
+            unsupported(t, name);
+            skipUnsupportedItem(t);
+            break;
+        }
+        default: unexpected(t, "a global setting or '}'");
+        }
+    }
+    (void)kw;
+}
+
+void Interpreter::parseBackground(const Token& kw) {
+    expect(Punct::LBrace, "after 'background'");
+    scene_.settings.background = parseColour();
+    expect(Punct::RBrace, "to close 'background'");
+    (void)kw;
+}
+
+void Interpreter::collectUnsupported(const ObjectNode& node, UnsupportedList& out) const {
+    out.insert(out.end(), node.unsupported.begin(), node.unsupported.end());
+    if (node.texture) out.insert(out.end(), node.texture->unsupported.begin(), node.texture->unsupported.end());
+    if (node.interior) out.insert(out.end(), node.interior->unsupported.begin(), node.interior->unsupported.end());
+    if (node.light) out.insert(out.end(), node.light->unsupported.begin(), node.light->unsupported.end());
+    for (const auto& c : node.children) collectUnsupported(*c, out);
+    for (const auto& c : node.clippedBy) collectUnsupported(*c, out);
+}
+
+// Reports features outside the supported set at the place that uses them. Returns true when
+// the item can be kept (in --skip-unsupported mode the features are left out with a warning).
+bool Interpreter::reportUnsupported(const UnsupportedList& list, const Token& usedAt) {
+    if (list.empty()) return true;
+    SourceLocation use = locationOf(usedAt);
+    for (const auto& u : list) {
+        std::string msg = "unsupported feature '" + u.feature + "'";
+        if (!options_.skipUnsupported) {
+            if (u.where.file == use.file) error(u.where, msg + " (use --skip-unsupported to leave it out)");
+            error(usedAt, msg + ", declared at " + u.where.str() + " (use --skip-unsupported to leave it out)");
+        }
+        warning(u.where, msg + " left out");
+    }
+    return true;
+}
+
+std::shared_ptr<const Object> Interpreter::freeze(const ObjectNode& node,
+                                                  const std::shared_ptr<const Texture>& inherited,
+                                                  const std::shared_ptr<const Interior>& inheritedInterior) {
+    auto o = std::make_shared<Object>(node.object);
+    o->texture = node.texture ? std::make_shared<const Texture>(node.texture->value) : inherited;
+    o->interior = node.interior ? std::make_shared<const Interior>(node.interior->value) : inheritedInterior;
+    for (const auto& c : node.children)
+        if (!c->light) o->children.push_back(freeze(*c, o->texture, o->interior));
+    for (const auto& c : node.clippedBy) o->clippedBy.push_back(freeze(*c, o->texture, o->interior));
+    return o;
+}
+
+void Interpreter::collectLights(const ObjectNode& node) {
+    if (node.light) scene_.lights.push_back(node.light->light);
+    for (const auto& c : node.children) collectLights(*c);
+}
+
+void Interpreter::addTopLevelObject(const std::shared_ptr<ObjectNode>& node, const Token& at) {
+    if (!node) return;
+    UnsupportedList list;
+    collectUnsupported(*node, list);
+    reportUnsupported(list, at);
+    collectLights(*node);
+    if (node->light && node->children.empty()) return; // object { Light }
+    auto defaultTex = std::make_shared<const Texture>(defaultTexture_->value);
+    static const auto defaultInterior = std::make_shared<const Interior>();
+    scene_.objects.push_back(freeze(*node, defaultTex, defaultInterior));
+}
+
+void Interpreter::parseStatement(const Token& t) {
+    if (isObjectStart(t)) {
+        addTopLevelObject(parseObject(t), t);
+        return;
+    }
+    if (t.kind == TokenKind::Keyword) {
+        switch (t.keyword) {
+        case kw_camera: {
+            auto cam = parseCamera(t);
+            scene_.camera = *cam;
+            cameraSeen_ = true;
+            return;
+        }
+        case kw_light_source: {
+            auto l = parseLight(t);
+            reportUnsupported(l->unsupported, t);
+            scene_.lights.push_back(l->light);
+            return;
+        }
+        case kw_background: parseBackground(t); return;
+        case kw_global_settings: parseGlobalSettings(t); return;
+        case kw_unsupported:
+            unsupported(t, spelling(t));
+            skipUnsupportedItem(t);
+            return;
+        default: break;
+        }
+    }
+    if (t.is(Punct::Semicolon)) return; // a stray ';' after a declaration is harmless
+    if (t.kind == TokenKind::Identifier) {
+        auto sym = lookup(t.symbol);
+        if (!sym) unexpected(t, "a scene item");
+        error(t, "'" + spelling(t) + "' is " + typeName(sym->value) +
+                     "; a scene item is expected here (use object { " + spelling(t) + " } for objects)");
+    }
+    unexpected(t, "a scene item (object, camera, light_source, background, global_settings or a directive)");
+}
+
+} // namespace pencil::sdl

@@ -1,0 +1,141 @@
+// String expressions: literals, identifiers and the string functions.
+#include "ExpressionParser.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace pencil::sdl {
+
+namespace {
+
+// str(V, L, P): L is the minimum width (negative: pad with zeros), P the number of decimals
+// (negative: POV-Ray's default of 6).
+std::string formatFloat(double v, int width, int precision) {
+    if (precision < 0) precision = 6;
+    if (precision > 40) precision = 40;
+    char buf[512];
+    if (width < 0) std::snprintf(buf, sizeof buf, "%0*.*f", std::min(-width, 200), precision, v);
+    else std::snprintf(buf, sizeof buf, "%*.*f", std::min(width, 200), precision, v);
+    return buf;
+}
+
+} // namespace
+
+bool Interpreter::isStringStart(const Token& t) {
+    if (t.kind == TokenKind::String) return true;
+    if (t.kind == TokenKind::Keyword) {
+        switch (t.keyword) {
+        case kw_concat:
+        case kw_str:
+        case kw_vstr:
+        case kw_substr:
+        case kw_chr:
+        case kw_strupr:
+        case kw_strlwr: return true;
+        default: return false;
+        }
+    }
+    if (t.kind == TokenKind::Identifier) {
+        auto sym = lookup(t.symbol);
+        if (!sym) return false;
+        if (std::holds_alternative<std::string>(sym->value)) return true;
+        if (auto* a = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value)) {
+            for (const auto& e : (*a)->elements)
+                if (!std::holds_alternative<std::monostate>(e)) return std::holds_alternative<std::string>(e);
+        }
+    }
+    return false;
+}
+
+std::string Interpreter::parseString() {
+    Token t = next();
+    auto open = [&] { expect(Punct::LParen, ("after '" + spelling(t) + "'").c_str()); };
+    auto close = [&] { expect(Punct::RParen, ("to close '" + spelling(t) + "'").c_str()); };
+    switch (t.kind) {
+    case TokenKind::String: return sources_.file(t.file).strings[t.symbol];
+    case TokenKind::Identifier: {
+        unget(t);
+        Value v = parseRValue(false);
+        if (auto* s = std::get_if<std::string>(&v)) return *s;
+        error(t, "expected a string, but '" + spelling(t) + "' is " + typeName(v));
+    }
+    case TokenKind::Keyword:
+        switch (t.keyword) {
+        case kw_concat: {
+            open();
+            std::string r = parseString();
+            while (accept(Punct::Comma)) r += parseString();
+            close();
+            return r;
+        }
+        case kw_str: {
+            open();
+            double v = parseFloat();
+            expect(Punct::Comma, "in str()");
+            int w = static_cast<int>(parseFloat());
+            expect(Punct::Comma, "in str()");
+            int p = static_cast<int>(parseFloat());
+            close();
+            return formatFloat(v, w, p);
+        }
+        case kw_vstr: {
+            open();
+            int n = static_cast<int>(parseFloat());
+            expect(Punct::Comma, "in vstr()");
+            Numeric v = parseNumeric();
+            expect(Punct::Comma, "in vstr()");
+            std::string sep = parseString();
+            expect(Punct::Comma, "in vstr()");
+            int w = static_cast<int>(parseFloat());
+            expect(Punct::Comma, "in vstr()");
+            int p = static_cast<int>(parseFloat());
+            close();
+            if (n < 1 || n > 5) error(t, "vstr() takes 1 to 5 components");
+            Numeric full = promoteToSize(v, n);
+            std::string r;
+            for (int i = 0; i < n; ++i) {
+                if (i) r += sep;
+                r += formatFloat(i < full.size ? full.v[i] : 0.0, w, p);
+            }
+            return r;
+        }
+        case kw_substr: {
+            open();
+            std::string s = parseString();
+            expect(Punct::Comma, "in substr()");
+            Token at = lookahead();
+            long start = static_cast<long>(parseFloat());
+            expect(Punct::Comma, "in substr()");
+            long len = static_cast<long>(parseFloat());
+            close();
+            // 1-based start, as POV-Ray.
+            if (start < 1 || len < 0 || start - 1 + len > static_cast<long>(s.size()))
+                error(at, "substr(): range " + std::to_string(start) + ", length " + std::to_string(len) +
+                              " lies outside the string of length " + std::to_string(s.size()));
+            return s.substr(static_cast<std::size_t>(start - 1), static_cast<std::size_t>(len));
+        }
+        case kw_chr: {
+            open();
+            Token at = lookahead();
+            long c = static_cast<long>(parseFloat());
+            close();
+            if (c < 0 || c > 255) error(at, "chr() of " + std::to_string(c) + " is out of range (0..255)");
+            return std::string(1, static_cast<char>(c));
+        }
+        case kw_strupr:
+        case kw_strlwr: {
+            open();
+            std::string s = parseString();
+            close();
+            for (char& c : s) c = static_cast<char>(t.keyword == kw_strupr ? std::toupper(c) : std::tolower(c));
+            return s;
+        }
+        default: break;
+        }
+        break;
+    default: break;
+    }
+    unexpected(t, "a string");
+}
+
+} // namespace pencil::sdl

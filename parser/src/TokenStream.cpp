@@ -1,0 +1,547 @@
+// The token stream: frames (files, macro bodies, function bodies), push-back, lookahead,
+// and the dispatch of directives. Loops and macros jump within cached token vectors.
+#include "Interpreter.h"
+
+namespace pencil::sdl {
+
+const Token& Interpreter::rawAt(std::size_t ahead) const {
+    const Frame& f = frames_.back();
+    const auto& toks = sources_.file(f.file).tokens;
+    std::size_t p = f.pos + ahead;
+    if (p >= f.end) {
+        if (f.kind == Frame::FunctionBody) return currentFunctionEnd_;
+        return toks[std::min(f.end, toks.size() - 1)];
+    }
+    return toks[p];
+}
+
+bool Interpreter::frameEnded() {
+    Frame& f = frames_.back();
+    if (f.pos < f.end) return false;
+    if (f.kind != Frame::File || frames_.size() == 1) return false;
+    if (!f.blocks.empty()) error(f.blocks.back().where, "missing #end for this directive before the end of the file");
+    scopes_.resize(f.scopeDepth);
+    frames_.pop_back();
+    --includeDepth_;
+    return true;
+}
+
+Token Interpreter::rawNext() {
+    for (;;) {
+        Frame& f = frames_.back();
+        if (f.pos < f.end) return sources_.file(f.file).tokens[f.pos++];
+        if (frameEnded()) continue;
+        if (f.kind == Frame::File && !f.blocks.empty())
+            error(f.blocks.back().where, "missing #end for this directive before the end of the file");
+        if (f.kind == Frame::Macro)
+            error(f.callSite, "the body of macro '" + interner_.name(f.macroName) + "' ended inside an open directive");
+        return rawAt(0); // EndOfInput: main file or function body
+    }
+}
+
+Token Interpreter::next() {
+    for (;;) {
+        if (!pushback_.empty()) {
+            Token t = pushback_.back();
+            pushback_.pop_back();
+            return t;
+        }
+        Token t = rawNext();
+        if (t.kind == TokenKind::Directive) {
+            runDirective(t);
+            continue;
+        }
+        if (t.kind == TokenKind::Identifier && functionArgs_.empty()) {
+            if (auto sym = lookup(t.symbol)) {
+                if (auto* m = std::get_if<std::shared_ptr<const MacroDef>>(&sym->value)) {
+                    auto keep = *m; // the call may redefine the macro
+                    invokeMacro(t, *keep);
+                    continue;
+                }
+            }
+        }
+        return t;
+    }
+}
+
+void Interpreter::unget(const Token& t) { pushback_.push_back(t); }
+
+// A directive may run during lookahead only if it cannot change a value that the expression
+// being parsed is about to assign: branch skips and the end of a macro body are safe; the #end
+// of a loop is not (it re-evaluates the loop condition before "#declare I = I + 1" finishes).
+bool Interpreter::isSafeInLookahead(const Token& d) const {
+    switch (d.keyword) {
+    case kw_else:
+    case kw_elseif:
+    case kw_break:
+    case kw_case:
+    case kw_range: return !frames_.back().blocks.empty();
+    case kw_end: {
+        const Frame& f = frames_.back();
+        if (f.blocks.empty()) return f.kind == Frame::Macro;
+        auto k = f.blocks.back().kind;
+        return k == Block::If || k == Block::Switch || k == Block::Case;
+    }
+    default: return false;
+    }
+}
+
+Token Interpreter::lookahead() {
+    for (;;) {
+        if (!pushback_.empty()) return pushback_.back();
+        Frame& f = frames_.back();
+        if (f.pos >= f.end) {
+            if (f.kind == Frame::File && frames_.size() > 1 && f.blocks.empty()) {
+                frameEnded();
+                continue;
+            }
+            return rawAt(0);
+        }
+        const Token& t = sources_.file(f.file).tokens[f.pos];
+        if (t.kind == TokenKind::Directive && isSafeInLookahead(t)) {
+            Token d = t;
+            ++f.pos;
+            runDirective(d);
+            continue;
+        }
+        return t;
+    }
+}
+
+bool Interpreter::accept(Punct p) {
+    if (lookahead().is(p)) {
+        next();
+        return true;
+    }
+    return false;
+}
+
+bool Interpreter::acceptKeyword(Keyword k) {
+    if (lookahead().is(k)) {
+        next();
+        return true;
+    }
+    return false;
+}
+
+Token Interpreter::expect(Punct p, const char* context) {
+    Token t = next();
+    if (!t.is(p)) {
+        std::string what = std::string("'") + punctSpelling(p) + "'";
+        if (context && *context) what += std::string(" ") + context;
+        unexpected(t, what.c_str());
+    }
+    return t;
+}
+
+Token Interpreter::expectKeyword(Keyword k, const char* context) {
+    Token t = next();
+    if (!t.is(k)) {
+        std::string what(1, '\'');
+        what.append(keywordName(k));
+        what.push_back('\'');
+        if (context && *context) what += std::string(" ") + context;
+        unexpected(t, what.c_str());
+    }
+    return t;
+}
+
+void Interpreter::runDirective(const Token& d) {
+    switch (d.keyword) {
+    case kw_declare: directiveDeclare(d, false); return;
+    case kw_local: directiveDeclare(d, true); return;
+    case kw_undef: {
+        Token name = rawNext();
+        if (name.kind != TokenKind::Identifier) unexpected(name, "an identifier after #undef");
+        for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
+            if (it->erase(name.symbol)) return;
+        warning(name, "#undef of '" + spelling(name) + "', which is not declared");
+        return;
+    }
+    case kw_if: directiveIf(d); return;
+    case kw_ifdef: directiveIfdef(d, true); return;
+    case kw_ifndef: directiveIfdef(d, false); return;
+    case kw_else:
+    case kw_elseif: {
+        Frame& f = frames_.back();
+        if (f.blocks.empty() || (f.blocks.back().kind != Block::If && f.blocks.back().kind != Block::Case))
+            error(d, "#" + spelling(d) + " without a matching #if");
+        // We were in a branch that was taken: everything up to the #end is skipped.
+        Token openedBy = f.blocks.back().where;
+        skipConditional(openedBy, false, false);
+        frames_.back().blocks.pop_back();
+        return;
+    }
+    case kw_end: directiveEnd(d); return;
+    case kw_while: directiveWhile(d); return;
+    case kw_for: directiveFor(d); return;
+    case kw_switch: directiveSwitch(d); return;
+    case kw_case:
+    case kw_range: {
+        Frame& f = frames_.back();
+        if (f.blocks.empty() || f.blocks.back().kind != Block::Case)
+            error(d, "#" + spelling(d) + " outside of a #switch");
+        // Reached the next clause while executing a matched one: like C, fall through. The
+        // clause's own value is not evaluated.
+        Token lp = rawNext();
+        if (!lp.is(Punct::LParen)) unexpected(lp, "'(' after #case");
+        int depth = 1;
+        while (depth > 0) {
+            Token t = rawNext();
+            if (t.kind == TokenKind::EndOfInput) error(lp, "unclosed '(' in #case");
+            if (t.is(Punct::LParen)) ++depth;
+            if (t.is(Punct::RParen)) --depth;
+        }
+        return;
+    }
+    case kw_break: {
+        // Leave the innermost #switch clause or loop, closing the #if blocks on the way.
+        for (;;) {
+            Frame& f = frames_.back();
+            if (f.blocks.empty()) error(d, "#break outside of a #switch, #while or #for");
+            Block b = f.blocks.back();
+            if (b.kind == Block::While || b.kind == Block::For) {
+                if (b.endPos) frames_.back().pos = b.endPos;
+                else skipConditional(b.where, false, false);
+                frames_.back().blocks.pop_back();
+                return;
+            }
+            skipConditional(b.where, false, false);
+            frames_.back().blocks.pop_back();
+            if (b.kind == Block::Case || b.kind == Block::Switch) return;
+        }
+    }
+    case kw_macro: directiveMacro(d); return;
+    case kw_include: includeFile(d); return;
+    case kw_version: directiveVersion(d); return;
+    case kw_debug:
+    case kw_warning:
+    case kw_error: directiveMessage(d); return;
+    case kw_default: directiveDefault(d); return;
+    default: break;
+    }
+    if (d.keyword == kw_unsupported || d.keyword < kw_count)
+        error(d, "the directive '#" + spelling(d) + "' is not supported");
+}
+
+bool Interpreter::parseCondition(const Token& d) {
+    double v;
+    if (lookahead().is(Punct::LParen)) {
+        next();
+        v = parseFloat();
+        expect(Punct::RParen, ("to close the condition of #" + spelling(d)).c_str());
+    } else {
+        v = parseFloat();
+    }
+    return v != 0.0;
+}
+
+Token Interpreter::skipConditional(const Token& from, bool stopAtElse, bool stopAtCase) {
+    Frame& f = frames_.back();
+    const auto& toks = sources_.file(f.file).tokens;
+    int depth = 0;
+    for (;;) {
+        if (f.pos >= f.end)
+            error(from, "missing #end for this #" + spelling(from) +
+                            (f.kind == Frame::Macro ? " inside the macro body" : " before the end of the file"));
+        const Token& t = toks[f.pos++];
+        if (t.kind != TokenKind::Directive) continue;
+        switch (t.keyword) {
+        case kw_if:
+        case kw_ifdef:
+        case kw_ifndef:
+        case kw_while:
+        case kw_for:
+        case kw_switch:
+        case kw_macro: ++depth; break;
+        case kw_end:
+            if (depth == 0) return t;
+            --depth;
+            break;
+        case kw_else:
+        case kw_elseif:
+            if (depth == 0 && stopAtElse) return t;
+            break;
+        case kw_case:
+        case kw_range:
+            if (depth == 0 && stopAtCase) return t;
+            break;
+        default: break;
+        }
+    }
+}
+
+void Interpreter::enterElseBranches(const Token& from) {
+    for (;;) {
+        Token stop = skipConditional(from, true, false);
+        if (stop.keyword == kw_end) return;
+        if (stop.keyword == kw_else) {
+            frames_.back().blocks.push_back(Block{Block::If, from});
+            return;
+        }
+        // #elseif (cond)
+        if (parseCondition(stop)) {
+            frames_.back().blocks.push_back(Block{Block::If, from});
+            return;
+        }
+    }
+}
+
+void Interpreter::directiveIf(const Token& d) {
+    if (parseCondition(d)) frames_.back().blocks.push_back(Block{Block::If, d});
+    else enterElseBranches(d);
+}
+
+void Interpreter::directiveIfdef(const Token& d, bool wantDefined) {
+    Token lp = rawNext();
+    bool paren = lp.is(Punct::LParen);
+    Token name = paren ? rawNext() : lp;
+    bool defined = false;
+    if (name.kind == TokenKind::Identifier) {
+        auto sym = lookup(name.symbol);
+        defined = sym != nullptr;
+        if (defined && rawAt(0).is(Punct::LBracket)) {
+            // #ifdef (A[i]): is that element initialised?
+            auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
+            if (!arr) error(rawAt(0), "'" + spelling(name) + "' is not an array");
+            std::size_t index = 0;
+            for (std::size_t dim = 0; rawAt(0).is(Punct::LBracket); ++dim) {
+                rawNext();
+                double i = parseFloat();
+                Token rb = expect(Punct::RBracket, "after the array index");
+                if (dim >= (*arr)->dims.size()) error(rb, "too many indices for '" + spelling(name) + "'");
+                long k = static_cast<long>(i);
+                if (k < 0 || k >= (*arr)->dims[dim]) {
+                    defined = false;
+                    index = ~std::size_t(0);
+                } else if (index != ~std::size_t(0)) {
+                    index = index * (*arr)->dims[dim] + k;
+                }
+            }
+            if (index != ~std::size_t(0))
+                defined = !std::holds_alternative<std::monostate>((*arr)->elements[index]);
+        }
+    } else if (name.kind == TokenKind::Keyword) {
+        defined = false; // reserved words are never "declared"
+    } else {
+        unexpected(name, "an identifier");
+    }
+    if (paren) expect(Punct::RParen, "after the identifier");
+    if (defined == wantDefined) frames_.back().blocks.push_back(Block{Block::If, d});
+    else enterElseBranches(d);
+}
+
+void Interpreter::checkIterations(Block& b) {
+    if (++b.iterations > options_.maxIterations)
+        error(b.where, "loop exceeded " + std::to_string(options_.maxIterations) +
+                           " iterations (raise the limit with --max-iterations)");
+}
+
+void Interpreter::directiveWhile(const Token& d) {
+    std::size_t condPos = frames_.back().pos;
+    if (!pushback_.empty()) error(d, "internal: #while with pending tokens");
+    if (parseCondition(d)) {
+        Block b{Block::While, d};
+        b.conditionPos = condPos;
+        frames_.back().blocks.push_back(b);
+    } else {
+        skipConditional(d, false, false);
+    }
+}
+
+void Interpreter::directiveFor(const Token& d) {
+    expect(Punct::LParen, "after #for");
+    Token name = rawNext();
+    if (name.kind != TokenKind::Identifier) unexpected(name, "the loop variable of #for");
+    expect(Punct::Comma, "after the loop variable");
+    double start = parseFloat();
+    expect(Punct::Comma, "after the start value");
+    double end = parseFloat();
+    double step = 1.0;
+    if (accept(Punct::Comma)) step = parseFloat();
+    Token rp = expect(Punct::RParen, "to close #for");
+    if (step == 0.0) error(rp, "#for step must not be zero");
+    declare(name.symbol, Numeric::scalar(start), false, name);
+    bool run = step > 0 ? start <= end : start >= end;
+    if (run) {
+        Block b{Block::For, d};
+        b.conditionPos = frames_.back().pos;
+        b.forVar = name.symbol;
+        b.forEnd = end;
+        b.forStep = step;
+        frames_.back().blocks.push_back(b);
+    } else {
+        skipConditional(d, false, false);
+    }
+}
+
+void Interpreter::directiveSwitch(const Token& d) {
+    bool paren = accept(Punct::LParen);
+    double value = parseFloat();
+    if (paren) expect(Punct::RParen, "to close #switch");
+    for (;;) {
+        Token stop = skipConditional(d, true, true);
+        if (stop.keyword == kw_end) return;
+        bool match = false;
+        if (stop.keyword == kw_else) {
+            match = true;
+        } else if (stop.keyword == kw_case) {
+            expect(Punct::LParen, "after #case");
+            double c = parseFloat();
+            expect(Punct::RParen, "to close #case");
+            match = c == value;
+        } else if (stop.keyword == kw_range) {
+            expect(Punct::LParen, "after #range");
+            double lo = parseFloat();
+            expect(Punct::Comma, "between the bounds of #range");
+            double hi = parseFloat();
+            expect(Punct::RParen, "to close #range");
+            match = lo <= value && value <= hi;
+        } else if (stop.keyword == kw_elseif) {
+            error(stop, "#elseif inside #switch");
+        }
+        if (match) {
+            Block b{Block::Case, d};
+            b.switchValue = value;
+            frames_.back().blocks.push_back(b);
+            return;
+        }
+    }
+}
+
+void Interpreter::directiveEnd(const Token& d) {
+    Frame& f = frames_.back();
+    if (f.blocks.empty()) {
+        if (f.kind == Frame::Macro) {
+            scopes_.resize(f.scopeDepth);
+            frames_.pop_back();
+            --macroDepth_;
+            return;
+        }
+        error(d, "#end without a matching #if, #while, #for, #switch or #macro");
+    }
+    Block& b = f.blocks.back();
+    switch (b.kind) {
+    case Block::If:
+    case Block::Switch:
+    case Block::Case: f.blocks.pop_back(); return;
+    case Block::While: {
+        b.endPos = f.pos;
+        checkIterations(b);
+        f.pos = b.conditionPos;
+        Token where = b.where;
+        std::size_t endPos = b.endPos;
+        if (!parseCondition(where)) {
+            Frame& g = frames_.back();
+            g.pos = endPos;
+            g.blocks.pop_back();
+        }
+        return;
+    }
+    case Block::For: {
+        b.endPos = f.pos;
+        checkIterations(b);
+        auto sym = lookup(b.forVar);
+        auto* n = sym ? std::get_if<Numeric>(&sym->value) : nullptr;
+        if (!n || !n->isFloat()) error(b.where, "the #for loop variable is no longer a float");
+        double v = n->v[0] + b.forStep;
+        n->v[0] = v;
+        if (b.forStep > 0 ? v <= b.forEnd : v >= b.forEnd) {
+            f.pos = b.conditionPos;
+        } else {
+            f.blocks.pop_back();
+        }
+        return;
+    }
+    }
+}
+
+void Interpreter::directiveMacro(const Token& d) {
+    Token name = rawNext();
+    if (name.kind == TokenKind::Keyword)
+        error(name, "cannot use the reserved word '" + spelling(name) + "' as a macro name");
+    if (name.kind != TokenKind::Identifier) unexpected(name, "a macro name after #macro");
+    auto m = std::make_shared<MacroDef>();
+    m->name = name.symbol;
+    m->where = locationOf(name);
+    Token lp = rawNext();
+    if (!lp.is(Punct::LParen)) unexpected(lp, "'(' after the macro name");
+    if (!rawAt(0).is(Punct::RParen)) {
+        for (;;) {
+            Token p = rawNext();
+            bool optional = false;
+            if (p.is(kw_optional)) {
+                optional = true;
+                p = rawNext();
+            }
+            if (p.kind != TokenKind::Identifier) unexpected(p, "a parameter name");
+            m->params.push_back(p.symbol);
+            m->optional.push_back(optional);
+            Token sep = rawNext();
+            if (sep.is(Punct::RParen)) break;
+            if (!sep.is(Punct::Comma)) unexpected(sep, "',' or ')' in the parameter list");
+        }
+    } else {
+        rawNext();
+    }
+    Frame& f = frames_.back();
+    m->file = f.file;
+    m->bodyBegin = f.pos;
+    skipConditional(d, false, false);
+    m->bodyEnd = frames_.back().pos - 1; // index of the closing #end
+    declare(name.symbol, std::shared_ptr<const MacroDef>(m), false, name);
+}
+
+void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
+    Token lp = next();
+    if (!lp.is(Punct::LParen)) unexpected(lp, ("'(' to call the macro '" + spelling(name) + "'").c_str());
+    std::vector<std::shared_ptr<Symbol>> args;
+    if (!accept(Punct::RParen)) {
+        for (;;) {
+            // A bare identifier is passed by reference: the macro may #declare into it.
+            if (pushback_.empty() && rawAt(0).kind == TokenKind::Identifier &&
+                (rawAt(1).is(Punct::Comma) || rawAt(1).is(Punct::RParen))) {
+                if (auto sym = lookup(rawAt(0).symbol);
+                    sym && !std::holds_alternative<std::shared_ptr<const MacroDef>>(sym->value) &&
+                    !std::holds_alternative<std::shared_ptr<const FunctionDef>>(sym->value)) {
+                    rawNext();
+                    args.push_back(sym);
+                    goto separator;
+                }
+            }
+            if (lookahead().is(Punct::Comma) || lookahead().is(Punct::RParen)) {
+                args.push_back(nullptr); // empty argument: an omitted optional parameter
+            } else {
+                auto s = std::make_shared<Symbol>();
+                s->value = parseRValue();
+                s->declaredAt = locationOf(name);
+                args.push_back(std::move(s));
+            }
+        separator:
+            Token sep = next();
+            if (sep.is(Punct::RParen)) break;
+            if (!sep.is(Punct::Comma)) unexpected(sep, "',' or ')' in the macro arguments");
+        }
+    }
+    if (args.size() > m.params.size())
+        error(name, "macro '" + spelling(name) + "' takes " + std::to_string(m.params.size()) +
+                        " parameters but " + std::to_string(args.size()) + " were given (declared at " +
+                        m.where.str() + ")");
+    for (std::size_t i = 0; i < m.params.size(); ++i) {
+        bool missing = i >= args.size() || !args[i];
+        if (missing && !m.optional[i])
+            error(name, "macro '" + spelling(name) + "' is missing the parameter '" +
+                            interner_.name(m.params[i]) + "' (declared at " + m.where.str() + ")");
+    }
+    if (macroDepth_ + 1 > options_.maxMacroDepth)
+        error(name, "macro calls nested deeper than " + std::to_string(options_.maxMacroDepth) +
+                        " (runaway recursion?)");
+    Frame fr{Frame::Macro, m.file, m.bodyBegin, m.bodyEnd + 1, {}, name, true, name.symbol, scopes_.size()};
+    scopes_.emplace_back();
+    for (std::size_t i = 0; i < m.params.size(); ++i)
+        if (i < args.size() && args[i]) scopes_.back()[m.params[i]] = args[i];
+    frames_.push_back(fr);
+    ++macroDepth_;
+}
+
+} // namespace pencil::sdl
