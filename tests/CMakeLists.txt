@@ -1,1 +1,41 @@
-# Unit tests (Catch2) and golden scene tests, all run through ctest.
+# Unit tests (Catch2) and scene-level tests, all run through ctest.
+include(Catch)
+
+add_executable(unit_tests
+  unit/main.cpp
+  unit/LexerTest.cpp
+  unit/ExpressionTest.cpp
+  unit/DirectiveTest.cpp
+  unit/SceneItemTest.cpp
+  unit/TransformTest.cpp
+  unit/ErrorTest.cpp
+  unit/QuadricTest.cpp
+)
+target_link_libraries(unit_tests PRIVATE pencil_parser pencil_tracer Catch2::Catch2)
+# White-box tests of the lexer use the parser's private headers.
+target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/parser/src)
+catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+
+# Debian's interpreter (it has matplotlib from the setup), not a user's pyenv shim.
+find_program(SYSTEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT SYSTEM_PYTHON3)
+  set(SYSTEM_PYTHON3 ${Python3_EXECUTABLE})
+endif()
+
+add_test(NAME "golden: scenes/tests"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/golden/run_golden.py
+                 --pencil $<TARGET_FILE:pencil> --dir ${PROJECT_SOURCE_DIR}/scenes/tests)
+set_tests_properties("golden: scenes/tests" PROPERTIES LABELS golden)
+
+add_test(NAME "includes: standard include files"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_includes.py --pencil $<TARGET_FILE:pencil>)
+set_tests_properties("includes: standard include files" PROPERTIES LABELS scenes)
+
+add_test(NAME "distribution: supported POV-Ray example scenes parse"
+         COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/distribution.py check
+                 --pencil $<TARGET_FILE:pencil> --list ${PROJECT_SOURCE_DIR}/scenes/distribution.txt)
+set_tests_properties("distribution: supported POV-Ray example scenes parse" PROPERTIES LABELS scenes)
+
+add_test(NAME "cli: pencil parse on the default scene"
+         COMMAND $<TARGET_FILE:pencil> parse ${PROJECT_SOURCE_DIR}/scenes/default.pov --json)
+set_tests_properties("cli: pencil parse on the default scene" PROPERTIES LABELS cli)

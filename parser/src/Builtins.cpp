@@ -2,6 +2,7 @@
 #include "ExpressionParser.h"
 #include "ObjectBounds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -10,15 +11,14 @@ namespace pencil::sdl {
 std::vector<Numeric> ExpressionParser::arguments(const Token& fn, std::size_t minCount, std::size_t maxCount) {
     in_.expect(Punct::LParen, ("after '" + in_.spelling(fn) + "'").c_str());
     std::vector<Numeric> args;
-    int saved = vectorDepth_;
-    vectorDepth_ = 0;
+    // A one-argument function takes the full grammar; several arguments are each parsed at the
+    // additive level, as POV-Ray does.
     if (!in_.lookahead().is(Punct::RParen)) {
         for (;;) {
-            args.push_back(expression());
+            args.push_back(maxCount == 1 ? expression() : additive());
             if (!in_.accept(Punct::Comma)) break;
         }
     }
-    vectorDepth_ = saved;
     Token rp = in_.expect(Punct::RParen, ("to close the arguments of '" + in_.spelling(fn) + "'").c_str());
     if (args.size() < minCount || args.size() > maxCount) {
         std::string want = minCount == maxCount ? std::to_string(minCount)
@@ -50,7 +50,7 @@ double srgbToLinear(double v) {
 } // namespace
 
 Numeric ExpressionParser::colourKeyword(const Token& kw) {
-    Numeric e = additive();
+    Numeric e = expression();
     Numeric c;
     c.size = 5;
     c.colour = true;
@@ -152,9 +152,13 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     case kw_acos: {
         auto a = arguments(fn, 1, 1);
         double x = requireFloat(in_, fn, a[0], 1);
-        domain(x >= -1.0 && x <= 1.0, "argument outside [-1, 1]");
+        if (x < -1.0 || x > 1.0) {
+            in_.warning(fn, "argument of " + in_.spelling(fn) + " outside [-1, 1] clamped");
+            x = std::clamp(x, -1.0, 1.0);
+        }
         return Numeric::scalar(fn.keyword == kw_asin ? std::asin(x) : std::acos(x));
     }
+    case kw_sqr: return one([](double x) { return x * x; });
     case kw_acosh: {
         auto a = arguments(fn, 1, 1);
         double x = requireFloat(in_, fn, a[0], 1);
@@ -187,7 +191,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     case kw_pow: {
         auto a = arguments(fn, 2, 2);
         double b = requireFloat(in_, fn, a[0], 1), e = requireFloat(in_, fn, a[1], 2);
-        if (b == 0.0 && e < 0.0) in_.error(fn, "division by zero (zero to a negative power)");
+        if (b == 0.0 && e <= 0.0) in_.error(fn, "domain error: pow(0, " + std::to_string(e) + ")");
         return Numeric::scalar(std::pow(b, e));
     }
     case kw_mod: {
@@ -204,7 +208,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     }
     case kw_min:
     case kw_max: {
-        auto a = arguments(fn, 1, 1000);
+        auto a = arguments(fn, 2, 1000);
         double r = requireFloat(in_, fn, a[0], 1);
         for (std::size_t i = 1; i < a.size(); ++i) {
             double x = requireFloat(in_, fn, a[i], static_cast<int>(i + 1));
@@ -240,7 +244,10 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         auto a = arguments(fn, 1, 1);
         Vec3 v = requireVector(a[0]);
         double len = v.norm();
-        if (len == 0.0) in_.error(fn, "vnormalize of a zero-length vector");
+        if (len == 0.0) {
+            in_.warning(fn, "normalizing a zero-length vector gives <0,0,0>");
+            return vec(Vec3::Zero());
+        }
         return vec(v / len);
     }
     case kw_vdot: {
@@ -263,8 +270,9 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     }
     case kw_seed: {
         auto a = arguments(fn, 1, 1);
+        // The generator starts from the seed truncated to an int, wrapped to 32 bits.
         auto s = static_cast<std::int64_t>(requireFloat(in_, fn, a[0], 1));
-        in_.randomStreams_.push_back(static_cast<std::uint32_t>(s));
+        in_.randomStreams_.push_back(static_cast<std::uint32_t>(static_cast<std::int32_t>(s)));
         return Numeric::scalar(static_cast<double>(in_.randomStreams_.size() - 1));
     }
     case kw_rand: {
@@ -273,10 +281,11 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         auto k = static_cast<long>(s);
         if (k < 0 || k >= static_cast<long>(in_.randomStreams_.size()))
             in_.error(fn, "rand() of a value that is not a random stream from seed()");
-        // POV-Ray 3.7's stream generator: a 32-bit linear congruential step, 15 bits out.
+        // POV-Ray 3.7's stream generator: a 32-bit linear congruential step; the new state
+        // scaled to [0, 1], both ends included.
         std::uint32_t& state = in_.randomStreams_[static_cast<std::size_t>(k)];
         state = state * 1812433253u + 12345u;
-        return Numeric::scalar(static_cast<double>((state >> 16) & 0x7FFFu) / 32767.0);
+        return Numeric::scalar(static_cast<double>(state) / 4294967295.0);
     }
     case kw_strlen: {
         in_.expect(Punct::LParen, "after 'strlen'");
@@ -290,8 +299,12 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         in_.expect(Punct::Comma, "between the arguments of 'strcmp'");
         std::string s2 = in_.parseString();
         in_.expect(Punct::RParen, "to close 'strcmp'");
-        int c = s1.compare(s2);
-        return Numeric::scalar(c < 0 ? -1.0 : c > 0 ? 1.0 : 0.0);
+        // Like C's strcmp: the difference of the first differing character codes.
+        std::size_t i = 0;
+        while (i < s1.size() && i < s2.size() && s1[i] == s2[i]) ++i;
+        int c1 = i < s1.size() ? static_cast<unsigned char>(s1[i]) : 0;
+        int c2 = i < s2.size() ? static_cast<unsigned char>(s2[i]) : 0;
+        return Numeric::scalar(static_cast<double>(c1 - c2));
     }
     case kw_val: {
         in_.expect(Punct::LParen, "after 'val'");
@@ -325,9 +338,9 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
             in_.expect(Punct::Comma, "after the array");
             Token at = in_.lookahead();
             auto d = static_cast<long>(in_.parseFloat());
-            if (d < 1 || d > static_cast<long>((*arr)->dims.size()))
-                in_.error(at, "dimension " + std::to_string(d) + " out of range for '" + in_.spelling(name) + "'");
-            r = (*arr)->dims[static_cast<std::size_t>(d - 1)];
+            r = (d < 1 || d > static_cast<long>((*arr)->dims.size())) ? 0.0
+                                                                      : (*arr)->dims[static_cast<std::size_t>(d - 1)];
+            (void)at;
         }
         in_.expect(Punct::RParen, ("to close '" + in_.spelling(fn) + "'").c_str());
         return Numeric::scalar(r);

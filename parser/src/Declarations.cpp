@@ -3,6 +3,7 @@
 #include "ExpressionParser.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <functional>
 
@@ -118,6 +119,9 @@ void Interpreter::directiveDeclare(const Token& d, bool local) {
     if (!eq.is(Punct::Equal)) unexpected(eq, ("'=' after '#" + spelling(d) + " " + spelling(name) + "'").c_str());
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
+    else if (std::holds_alternative<Numeric>(v) && languageVersion_ >= 3.5)
+        unexpected(lookahead(), ("';' to end the declaration of '" + spelling(name) +
+                                 "' (floats, vectors and colours need one)").c_str());
     declare(name.symbol, std::move(v), local, name);
     if (deprecated) {
         auto sym = lookup(name.symbol);
@@ -148,15 +152,11 @@ void Interpreter::assignArrayElement(const Token& nameTok, const std::shared_ptr
     expect(Punct::Equal, "in the array element assignment");
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
-    // Arrays hold one kind of value unless declared 'mixed'.
-    if (!a.mixed) {
-        for (const auto& e : a.elements) {
-            if (std::holds_alternative<std::monostate>(e)) continue;
-            bool sameKind = e.index() == v.index();
-            if (sameKind) break;
-            error(nameTok, std::string("cannot store ") + typeName(v) + " in an array of " + typeName(e) +
-                               " (declare it 'array mixed' to allow that)");
-        }
+    // The first assignment fixes the element type of the array.
+    for (const auto& e : a.elements) {
+        if (std::holds_alternative<std::monostate>(e)) continue;
+        if (e.index() == v.index()) break;
+        error(nameTok, std::string("cannot store ") + typeName(v) + " in an array of " + typeName(e));
     }
     a.elements[index] = std::move(v);
 }
@@ -169,7 +169,9 @@ std::vector<int> Interpreter::parseArrayDims(const Token& at) {
         Token sizeAt = lookahead();
         double n = parseFloat();
         expect(Punct::RBracket, "after the array size");
+        n = std::floor(n + 1e-10);
         if (n < 1 || n > 1e8) error(sizeAt, "array size " + std::to_string(static_cast<long long>(n)) + " is out of range");
+        if (dims.size() == 5) error(sizeAt, "arrays have at most 5 dimensions");
         dims.push_back(static_cast<int>(n));
         total *= static_cast<std::size_t>(n);
         if (total > 100'000'000) error(sizeAt, "array of more than 100 million elements");
@@ -237,9 +239,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
             unget(t);
             return parseString();
         case kw_array: {
-            bool mixed = acceptKeyword(kw_mixed);
             auto arr = std::make_shared<ArrayValue>();
-            arr->mixed = mixed;
             arr->dims = parseArrayDims(t);
             std::size_t total = 1;
             for (int d : arr->dims) total *= static_cast<std::size_t>(d);
@@ -250,14 +250,17 @@ Value Interpreter::parseRValue(bool allowObjects) {
                 std::function<void(std::size_t)> fill = [&](std::size_t level) {
                     Token lb = expect(Punct::LBrace, "to start the array initialiser");
                     for (int i = 0; i < arr->dims[level]; ++i) {
-                        if (i > 0) expect(Punct::Comma, "between array elements");
+                        if (i > 0) accept(Punct::Comma); // commas are optional
+                        if (lookahead().is(Punct::RBrace))
+                            error(lookahead(), "too few elements in the array initialiser (size " +
+                                                   std::to_string(arr->dims[level]) + ")");
                         if (level + 1 < arr->dims.size()) {
                             fill(level + 1);
                         } else {
                             Value e = parseRValue();
-                            if (!arr->mixed && cursor > 0 && arr->elements[0].index() != e.index())
+                            if (cursor > 0 && arr->elements[0].index() != e.index())
                                 error(lb, std::string("array initialiser mixes ") + typeName(arr->elements[0]) +
-                                              " and " + typeName(e) + " (declare it 'array mixed')");
+                                              " and " + typeName(e));
                             arr->elements[cursor++] = std::move(e);
                         }
                     }
@@ -437,10 +440,9 @@ void Interpreter::directiveVersion(const Token& d) {
     Token at = lookahead();
     double v = parseFloat();
     if (lookahead().is(Punct::Semicolon)) next();
-    if (v < 1.0 || v > 3.8) {
-        if (v > 3.8) warning(at, "#version " + std::to_string(v) + " is newer than this parser's 3.7");
-        else error(at, "#version " + std::to_string(v) + " is out of range");
-    }
+    v = std::floor(v * 100.0 + 0.5) / 100.0;
+    if (v > 3.7) error(at, "this scene requires POV-Ray version " + std::to_string(v).substr(0, 4) + " or later (pencil reads 3.7)");
+    if (v < 1.0) error(at, "#version " + std::to_string(v) + " is out of range");
     languageVersion_ = v;
     versionSet_ = true;
     (void)d;

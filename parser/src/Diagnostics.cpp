@@ -116,7 +116,8 @@ void Interpreter::unexpected(const Token& t, const char* expected) {
     std::string msg = std::string("expected ") + expected + ", found " + describe(t);
     if (t.kind == TokenKind::Identifier && !lookup(t.symbol)) {
         msg = "undeclared identifier '" + spelling(t) + "'";
-        std::string guess = suggestIdentifier(spelling(t));
+        // Where a scene item or modifier is expected, a misspelt keyword is the likely mistake.
+        std::string guess = suggestIdentifier(spelling(t), true);
         if (!guess.empty()) msg += " (did you mean '" + guess + "'?)";
         msg += std::string("; expected ") + expected;
     }
@@ -152,7 +153,7 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 }
 } // namespace
 
-std::string Interpreter::suggestIdentifier(const std::string& name) const {
+std::string Interpreter::suggestIdentifier(const std::string& name, bool keywords) const {
     std::string best;
     std::size_t bestDistance = std::max<std::size_t>(1, name.size() / 3) + 1;
     auto consider = [&](const std::string& candidate) {
@@ -162,7 +163,8 @@ std::string Interpreter::suggestIdentifier(const std::string& name) const {
     };
     for (const auto& scope : scopes_)
         for (const auto& [id, sym] : scope) consider(interner_.name(id));
-    for (int k = 0; k < kw_unsupported; ++k) consider(std::string(keywordName(static_cast<Keyword>(k))));
+    if (keywords)
+        for (int k = 0; k < kw_unsupported; ++k) consider(std::string(keywordName(static_cast<Keyword>(k))));
     return best;
 }
 

@@ -1,7 +1,10 @@
 #pragma once
 // Recursive-descent evaluation of numeric expressions with POV-Ray's precedence, lowest first:
-//   c ? a : b   |   &   < <= = != >= >   + -   * /   unary + - !   postfix .x .red ...
-// Floats are promoted to every component when they meet a vector or colour.
+//   c ? a : b   & |   < <= = != >= >   + -   * /   unary + - !   postfix .x .red ...
+// ('&' and '|' share a level, left to right.) Floats are promoted to every component when they
+// meet a vector or colour. Like POV-Ray, most places (declarations, parameters, vector
+// components) accept only the additive level; the full grammar lives inside parentheses,
+// conditions, one-argument functions and after rgb.
 #include "Interpreter.h"
 
 #include <optional>
@@ -13,7 +16,7 @@ public:
     explicit ExpressionParser(Interpreter& in) : in_(in) {}
 
     Numeric expression();          // the full grammar (ternary level)
-    Numeric additive();            // + - and tighter (used after rgb, which takes a sum)
+    Numeric additive();            // + - and tighter: POV-Ray's Parse_Float / Parse_Vector level
     // A primary already consumed by the caller (an array element that turned out numeric).
     std::optional<Numeric> pendingPrimary;
 
@@ -24,11 +27,8 @@ public:
 
 private:
     Interpreter& in_;
-    int vectorDepth_ = 0; // inside <...>, '>' closes the vector instead of comparing
-
     Numeric ternary();
-    Numeric logicalOr();
-    Numeric logicalAnd();
+    Numeric logical();
     Numeric relational();
     Numeric multiplicative();
     Numeric unary();

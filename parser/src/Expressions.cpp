@@ -3,6 +3,7 @@
 #include "ExpressionParser.h"
 
 #include <cmath>
+#include <ctime>
 
 namespace pencil::sdl {
 
@@ -54,14 +55,15 @@ Numeric combine(const Numeric& a, const Numeric& b, char op, Interpreter& in, co
             if (q == 0.0) in.error(at, "division by zero");
             v = p / q;
             break;
+        // POV-Ray compares with a 1e-10 tolerance for equality; '<' and '>' are strict.
         case '<': v = p < q; break;
-        case 'l': v = p <= q; break;
-        case '=': v = p == q; break;
-        case '!': v = p != q; break;
-        case 'g': v = p >= q; break;
+        case 'l': v = p < q || std::abs(p - q) <= 1e-10; break;
+        case '=': v = std::abs(p - q) <= 1e-10; break;
+        case '!': v = std::abs(p - q) > 1e-10; break;
+        case 'g': v = p > q || std::abs(p - q) <= 1e-10; break;
         case '>': v = p > q; break;
-        case '&': v = (p != 0.0) && (q != 0.0); break;
-        case '|': v = (p != 0.0) || (q != 0.0); break;
+        case '&': v = std::abs(p) > 1e-10 && std::abs(q) > 1e-10; break;
+        case '|': v = std::abs(p) > 1e-10 || std::abs(q) > 1e-10; break;
         }
         r.v[i] = v;
     }
@@ -72,34 +74,25 @@ Numeric combine(const Numeric& a, const Numeric& b, char op, Interpreter& in, co
 Numeric ExpressionParser::expression() { return ternary(); }
 
 Numeric ExpressionParser::ternary() {
-    Numeric c = logicalOr();
+    Numeric c = logical();
     if (!in_.lookahead().is(Punct::Question)) return c;
     Token q = in_.next();
     if (!c.isFloat()) in_.error(q, "the condition of '?:' must be a float");
     Numeric a = ternary();
     in_.expect(Punct::Colon, "in the '?:' expression");
     Numeric b = ternary();
-    return c.v[0] != 0.0 ? a : b;
+    return std::abs(c.v[0]) > 1e-10 ? a : b;
 }
 
-Numeric ExpressionParser::logicalOr() {
-    Numeric a = logicalAnd();
-    while (in_.lookahead().is(Punct::Bar)) {
-        Token op = in_.next();
-        Numeric b = logicalAnd();
-        a = combine(a, b, '|', in_, op);
-    }
-    return a;
-}
-
-Numeric ExpressionParser::logicalAnd() {
+Numeric ExpressionParser::logical() {
     Numeric a = relational();
-    while (in_.lookahead().is(Punct::Amp)) {
+    for (;;) {
+        Token t = in_.lookahead();
+        if (!t.is(Punct::Amp) && !t.is(Punct::Bar)) return a;
         Token op = in_.next();
         Numeric b = relational();
-        a = combine(a, b, '&', in_, op);
+        a = combine(a, b, op.is(Punct::Amp) ? '&' : '|', in_, op);
     }
-    return a;
 }
 
 Numeric ExpressionParser::relational() {
@@ -114,10 +107,7 @@ Numeric ExpressionParser::relational() {
         case Punct::Equal: op = '='; break;
         case Punct::NotEqual: op = '!'; break;
         case Punct::GreaterEqual: op = 'g'; break;
-        case Punct::Greater:
-            if (vectorDepth_ > 0) return a; // closes the vector literal
-            op = '>';
-            break;
+        case Punct::Greater: op = '>'; break;
         default: return a;
         }
         Token opTok = in_.next();
@@ -157,7 +147,7 @@ Numeric ExpressionParser::unary() {
         if (op.is(Punct::Minus))
             for (int i = 0; i < a.size; ++i) a.v[i] = -a.v[i];
         else if (op.is(Punct::Bang)) {
-            for (int i = 0; i < a.size; ++i) a.v[i] = a.v[i] == 0.0 ? 1.0 : 0.0;
+            for (int i = 0; i < a.size; ++i) a.v[i] = std::abs(a.v[i]) <= 1e-10 ? 1.0 : 0.0;
             a.colour = false;
         }
         return a;
@@ -191,8 +181,7 @@ Numeric ExpressionParser::postfix() {
             case kw_t:
             case kw_filter: index = 3; break;
             case kw_transmit: index = 4; break;
-            case kw_gray:
-            case kw_grey: gray = true; break;
+            case kw_gray: gray = true; break;
             default: break;
             }
         }
@@ -214,26 +203,16 @@ Numeric ExpressionParser::postfix() {
 Numeric ExpressionParser::vectorLiteral(const Token& open) {
     Numeric r;
     r.size = 0;
-    ++vectorDepth_;
     for (;;) {
-        Numeric c = expression();
-        if (!c.isFloat()) {
-            --vectorDepth_;
-            in_.error(open, "vector components must be floats");
-        }
-        if (r.size == 5) {
-            --vectorDepth_;
-            in_.error(open, "vectors have at most 5 components");
-        }
+        // Components are parsed at the additive level, so '>' closes the vector.
+        Numeric c = additive();
+        if (!c.isFloat()) in_.error(open, "vector components must be floats");
+        if (r.size == 5) in_.error(open, "vectors have at most 5 components");
         r.v[r.size++] = c.v[0];
-        Token sep = in_.next();
-        if (sep.is(Punct::Greater)) break;
-        if (!sep.is(Punct::Comma)) {
-            --vectorDepth_;
-            in_.unexpected(sep, "',' or '>' in the vector");
-        }
+        if (in_.accept(Punct::Greater)) break;
+        in_.accept(Punct::Comma); // commas between components are optional
+        if (in_.lookahead().kind == TokenKind::EndOfInput) in_.unexpected(in_.lookahead(), "'>' to close the vector");
     }
-    --vectorDepth_;
     if (r.size < 2) in_.error(open, "a vector needs at least 2 components");
     return r;
 }
@@ -244,20 +223,11 @@ Numeric ExpressionParser::primary() {
     case TokenKind::Number: return Numeric::scalar(t.number);
     case TokenKind::Punct:
         if (t.is(Punct::LParen)) {
-            int saved = vectorDepth_;
-            vectorDepth_ = 0; // parentheses make '>' a comparison again
             Numeric a = expression();
-            vectorDepth_ = saved;
             in_.expect(Punct::RParen, "to close '('");
             return a;
         }
-        if (t.is(Punct::Less)) {
-            int saved = vectorDepth_;
-            vectorDepth_ = 0;
-            Numeric v = vectorLiteral(t);
-            vectorDepth_ = saved;
-            return v;
-        }
+        if (t.is(Punct::Less)) return vectorLiteral(t);
         break;
     case TokenKind::Identifier: return identifierValue(t);
     case TokenKind::Keyword: {
@@ -284,7 +254,6 @@ Numeric ExpressionParser::primary() {
             return n;
         }
         case kw_pi: return Numeric::scalar(M_PI);
-        case kw_tau: return Numeric::scalar(2 * M_PI);
         case kw_true:
         case kw_yes:
         case kw_on: return Numeric::scalar(1);
@@ -292,15 +261,12 @@ Numeric ExpressionParser::primary() {
         case kw_no:
         case kw_off: return Numeric::scalar(0);
         case kw_clock: return Numeric::scalar(in_.options().clock);
-        case kw_clock_delta: return Numeric::scalar(1.0);
         case kw_clock_on: return Numeric::scalar(0.0);
-        case kw_initial_clock:
-        case kw_final_clock: return Numeric::scalar(0.0);
-        case kw_initial_frame:
-        case kw_final_frame:
-        case kw_frame_number: return Numeric::scalar(0.0);
-        case kw_image_width: return Numeric::scalar(in_.options().imageWidth);
-        case kw_image_height: return Numeric::scalar(in_.options().imageHeight);
+        case kw_now: {
+            // Days since 2000-01-01 00:00 UTC.
+            double seconds = static_cast<double>(std::time(nullptr)) - 946684800.0;
+            return Numeric::scalar(seconds / 86400.0);
+        }
         case kw_version: return Numeric::scalar(in_.languageVersion());
         case kw_rgb:
         case kw_rgbf:
@@ -317,8 +283,6 @@ Numeric ExpressionParser::primary() {
         case kw_blue:
         case kw_filter:
         case kw_transmit:
-        case kw_gray:
-        case kw_grey:
             in_.unget(t);
             return fromColour(in_.parseColour());
         case kw_unsupported: in_.error(t, "unsupported feature '" + in_.spelling(t) + "' in an expression");
@@ -373,6 +337,11 @@ Numeric ExpressionParser::identifierValue(const Token& t) {
 
 Numeric Interpreter::parseNumeric() {
     ExpressionParser p(*this);
+    return p.additive();
+}
+
+Numeric Interpreter::parseExpression() {
+    ExpressionParser p(*this);
     return p.expression();
 }
 
@@ -400,9 +369,7 @@ bool isComponentKeyword(const Token& t) {
     case kw_green:
     case kw_blue:
     case kw_filter:
-    case kw_transmit:
-    case kw_gray:
-    case kw_grey: return true;
+    case kw_transmit: return true;
     default: return false;
     }
 }
@@ -413,9 +380,11 @@ Colour Interpreter::parseColour() {
     Colour c;
     if (!isComponentKeyword(lookahead())) {
         Token at = lookahead();
-        Numeric n = parseNumeric();
+        Numeric n = parseExpression();
         if (n.size == 2) error(at, "expected a colour, found a 2-component vector");
         c = toColour(n);
+        // A float used as a colour fills all five components, filter and transmit too.
+        if (n.size == 1) c.filter = c.transmit = n.v[0];
     }
     // Component modifiers may follow: "color rgb <1,0,0> filter 0.5", "color red 1 green 0.5".
     for (;;) {
@@ -429,7 +398,7 @@ Colour Interpreter::parseColour() {
         case kw_blue: c.blue = v; break;
         case kw_filter: c.filter = v; break;
         case kw_transmit: c.transmit = v; break;
-        default: c.red = c.green = c.blue = v; break; // gray
+        default: break;
         }
     }
     return c;

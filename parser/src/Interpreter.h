@@ -40,7 +40,7 @@ public:
     void warning(const SourceLocation& at, const std::string& message);
     [[noreturn]] void unexpected(const Token& t, const char* expected);
     void unsupported(const Token& at, const std::string& feature); // error, or warning when skipping
-    std::string suggestIdentifier(const std::string& name) const;
+    std::string suggestIdentifier(const std::string& name, bool keywords = false) const;
 
     // ---- symbols ----
     std::shared_ptr<Symbol> lookup(std::uint32_t name) const;
@@ -48,7 +48,8 @@ public:
     void declare(std::uint32_t name, Value value, bool local, const Token& at);
 
     // ---- expressions (Expressions.cpp, Builtins.cpp, Strings.cpp) ----
-    Numeric parseNumeric();        // a full expression (float, vector or colour)
+    Numeric parseNumeric();        // a float/vector/colour at POV-Ray's parameter level (+ - and tighter)
+    Numeric parseExpression();     // the full grammar (?:, & |, comparisons)
     double parseFloat();
     Vec3 parseVector3();
     Colour parseColour();          // colour keywords, expressions, component modifiers

@@ -13,22 +13,22 @@ namespace pencil::sdl {
     X(switch) X(case) X(range) X(break) X(macro) X(include) X(version) X(debug) X(warning) X(error)     \
     X(default)                                                                                          \
     /* language */                                                                                      \
-    X(array) X(dimension_size) X(dimensions) X(defined) X(optional) X(function) X(internal)             \
-    X(deprecated) X(once) X(mixed)                                                                      \
+    X(array) X(dimension_size) X(dimensions) X(defined) X(function) X(internal)             \
+    X(deprecated) X(once)                                                                      \
     /* constants */                                                                                     \
-    X(x) X(y) X(z) X(t) X(u) X(v) X(pi) X(tau) X(true) X(false) X(on) X(off) X(yes) X(no) X(clock)         \
-    X(clock_delta) X(clock_on) X(initial_clock) X(final_clock) X(initial_frame) X(final_frame)            \
-    X(frame_number) X(image_width) X(image_height)                                                    \
+    X(x) X(y) X(z) X(t) X(u) X(v) X(pi) X(true) X(false) X(on) X(off) X(yes) X(no) X(clock)         \
+    X(clock_on) X(now)            \
+                                                       \
     /* float functions */                                                                               \
     X(sin) X(cos) X(tan) X(asin) X(acos) X(atan) X(atan2) X(sinh) X(cosh) X(tanh) X(asinh) X(acosh)       \
-    X(atanh) X(sqrt) X(pow) X(exp) X(log) X(ln) X(abs) X(min) X(max) X(mod) X(div) X(int) X(floor)        \
+    X(atanh) X(sqrt) X(sqr) X(pow) X(exp) X(log) X(ln) X(abs) X(min) X(max) X(mod) X(div) X(int) X(floor)        \
     X(ceil) X(radians) X(degrees) X(select) X(vlength) X(vnormalize) X(vdot) X(vcross) X(vrotate)        \
     X(vaxis_rotate) X(seed) X(rand) X(bitwise_and) X(bitwise_or) X(bitwise_xor) X(strcmp) X(strlen)      \
     X(substr) X(chr) X(val) X(concat) X(str) X(vstr) X(asc) X(strupr) X(strlwr) X(file_exists)          \
     X(min_extent) X(max_extent) X(prod) X(sum) X(vturbulence)                                            \
     /* colours */                                                                                       \
     X(color) X(colour) X(rgb) X(rgbf) X(rgbt) X(rgbft) X(srgb) X(srgbf) X(srgbt) X(srgbft) X(red)         \
-    X(green) X(blue) X(filter) X(transmit) X(gray) X(grey)                                              \
+    X(green) X(blue) X(filter) X(transmit) X(gray)                                              \
     /* scene */                                                                                         \
     X(camera) X(perspective) X(location) X(look_at) X(direction) X(up) X(right) X(sky) X(angle)          \
     X(light_source) X(spotlight) X(point_at) X(radius) X(falloff) X(tightness) X(parallel)              \

@@ -88,7 +88,8 @@ private:
     void skipSpaceAndComments() {
         while (pos_ < text_.size()) {
             char c = text_[pos_];
-            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v') {
+            // Tab, CR, ^Z and NUL count as white space, as in POV-Ray.
+            if (c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '\0' || c == '\x1a') {
                 advance();
             } else if (c == '/' && peek(1) == '/') {
                 while (pos_ < text_.size() && text_[pos_] != '\n') advance();
@@ -221,13 +222,20 @@ private:
             advance();
             while (isDigit(peek())) advance();
         }
-        if ((peek() == 'e' || peek() == 'E') &&
-            (isDigit(peek(1)) || ((peek(1) == '+' || peek(1) == '-') && isDigit(peek(2))))) {
-            advance();
-            if (peek() == '+' || peek() == '-') advance();
-            while (isDigit(peek())) advance();
+        if (peek() == 'e' || peek() == 'E') {
+            // POV-Ray accepts a dangling exponent ("1e", "1e+") as no exponent at all.
+            char after = peek(1);
+            bool signedExp = after == '+' || after == '-';
+            if (isDigit(after) || signedExp || !isIdentChar(after)) {
+                advance();
+                if (signedExp) advance();
+                while (isDigit(peek())) advance();
+            }
         }
+        if (peek() == '.' && isDigit(peek(1))) fail(line_, col_, "unexpected additional '.' in a number");
         std::string lit(text_.data() + b, pos_ - b);
+        while (!lit.empty() && (lit.back() == 'e' || lit.back() == 'E' || lit.back() == '+' || lit.back() == '-'))
+            lit.pop_back();
         errno = 0;
         double v = std::strtod(lit.c_str(), nullptr);
         if (errno == ERANGE && std::isinf(v)) fail(line, col, "number out of range: " + lit);
@@ -259,11 +267,27 @@ private:
                 case 'b': s += '\b'; break;
                 case 'f': s += '\f'; break;
                 case 'v': s += '\v'; break;
-                case '0': s += '\0'; break;
                 case '\\': s += '\\'; break;
                 case '"': s += '"'; break;
                 case '\'': s += '\''; break;
-                default: s += '\\', s += e; break; // POV-Ray keeps unknown escapes (Windows paths)
+                case 'u': {
+                    // \uXXXX: four hex digits, stored as UTF-8.
+                    unsigned code = 0;
+                    for (int i = 1; i <= 4; ++i) {
+                        char h = peek(i);
+                        int d = (h >= '0' && h <= '9') ? h - '0' : (h >= 'a' && h <= 'f') ? h - 'a' + 10
+                                : (h >= 'A' && h <= 'F') ? h - 'A' + 10 : -1;
+                        if (d < 0) fail(line_, col_, "\\u needs four hexadecimal digits");
+                        code = code * 16 + static_cast<unsigned>(d);
+                    }
+                    for (int i = 0; i < 4; ++i) advance();
+                    if (code < 0x80) s += static_cast<char>(code);
+                    else if (code < 0x800) s += static_cast<char>(0xC0 | (code >> 6)), s += static_cast<char>(0x80 | (code & 0x3F));
+                    else s += static_cast<char>(0xE0 | (code >> 12)), s += static_cast<char>(0x80 | ((code >> 6) & 0x3F)),
+                         s += static_cast<char>(0x80 | (code & 0x3F));
+                    break;
+                }
+                default: fail(line_, col_ - 1, std::string("illegal escape sequence '\\") + e + "' in string");
                 }
                 advance();
                 continue;

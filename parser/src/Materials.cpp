@@ -22,9 +22,9 @@ bool startsNumeric(Interpreter& in, const Token& t) {
     }
     case TokenKind::Keyword:
         switch (t.keyword) {
-        case kw_x: case kw_y: case kw_z: case kw_t: case kw_u: case kw_v: case kw_pi: case kw_tau:
+        case kw_x: case kw_y: case kw_z: case kw_t: case kw_u: case kw_v: case kw_pi:
         case kw_true: case kw_false: case kw_on: case kw_off: case kw_yes: case kw_no: case kw_clock:
-        case kw_clock_delta: case kw_image_width: case kw_image_height: case kw_version:
+        case kw_clock_on: case kw_now: case kw_version: case kw_sqr:
         case kw_sin: case kw_cos: case kw_tan: case kw_asin: case kw_acos: case kw_atan: case kw_atan2:
         case kw_sqrt: case kw_pow: case kw_exp: case kw_log: case kw_ln: case kw_abs: case kw_min:
         case kw_max: case kw_mod: case kw_div: case kw_int: case kw_floor: case kw_ceil: case kw_radians:

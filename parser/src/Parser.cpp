@@ -46,6 +46,12 @@ Scene Interpreter::run(std::uint32_t mainFile) {
     at.file = mainFile;
     at.line = 1;
     at.column = 1;
+    // Identifiers POV-Ray's front end declares before parsing (a still render: no animation).
+    for (const char* name : {"clock_delta", "initial_clock", "final_clock", "initial_frame", "final_frame", "frame_number"})
+        declare(interner_.intern(name), Numeric::scalar(0.0), false, at);
+    declare(interner_.intern("image_width"), Numeric::scalar(options_.imageWidth), false, at);
+    declare(interner_.intern("image_height"), Numeric::scalar(options_.imageHeight), false, at);
+    declare(interner_.intern("input_file_name"), sources_.file(mainFile).displayName, false, at);
     for (const auto& [name, value] : options_.declares) {
         Value v;
         char* end = nullptr;

@@ -2,6 +2,7 @@
 #include "ExpressionParser.h"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 
 namespace pencil::sdl {
@@ -12,10 +13,17 @@ namespace {
 // (negative: POV-Ray's default of 6).
 std::string formatFloat(double v, int width, int precision) {
     if (precision < 0) precision = 6;
-    if (precision > 40) precision = 40;
-    char buf[512];
-    if (width < 0) std::snprintf(buf, sizeof buf, "%0*.*f", std::min(-width, 200), precision, v);
-    else std::snprintf(buf, sizeof buf, "%*.*f", std::min(width, 200), precision, v);
+    precision = std::min(precision, 60);
+    width = std::clamp(width, -200, 200);
+    char buf[1024];
+    int n;
+    if (width < 0) n = std::snprintf(buf, sizeof buf, "%0*.*f", -width, precision, v);
+    else n = std::snprintf(buf, sizeof buf, "%*.*f", width, precision, v);
+    // POV-Ray switches to %g when %f would not fit its 255-character buffer.
+    if (n >= 255) {
+        if (width < 0) std::snprintf(buf, sizeof buf, "%0*.*g", -width, precision, v);
+        else std::snprintf(buf, sizeof buf, "%*.*g", width, precision, v);
+    }
     return buf;
 }
 
@@ -64,7 +72,11 @@ std::string Interpreter::parseString() {
         case kw_concat: {
             open();
             std::string r = parseString();
-            while (accept(Punct::Comma)) r += parseString();
+            for (;;) {
+                accept(Punct::Comma); // commas are optional
+                if (lookahead().is(Punct::RParen)) break;
+                r += parseString();
+            }
             close();
             return r;
         }
@@ -90,12 +102,12 @@ std::string Interpreter::parseString() {
             expect(Punct::Comma, "in vstr()");
             int p = static_cast<int>(parseFloat());
             close();
-            if (n < 1 || n > 5) error(t, "vstr() takes 1 to 5 components");
-            Numeric full = promoteToSize(v, n);
+            n = std::clamp(n, 2, 5);
+            // The value is not broadcast here: missing components print as 0.
             std::string r;
             for (int i = 0; i < n; ++i) {
                 if (i) r += sep;
-                r += formatFloat(i < full.size ? full.v[i] : 0.0, w, p);
+                r += formatFloat(i < v.size ? v.v[i] : 0.0, w, p);
             }
             return r;
         }
@@ -119,8 +131,14 @@ std::string Interpreter::parseString() {
             Token at = lookahead();
             long c = static_cast<long>(parseFloat());
             close();
-            if (c < 0 || c > 255) error(at, "chr() of " + std::to_string(c) + " is out of range (0..255)");
-            return std::string(1, static_cast<char>(c));
+            if (c < 0 || c > 65535) error(at, "chr() of " + std::to_string(c) + " is out of range (0..65535)");
+            std::string r; // UTF-8
+            if (c < 0x80) r += static_cast<char>(c);
+            else if (c < 0x800) r += static_cast<char>(0xC0 | (c >> 6)), r += static_cast<char>(0x80 | (c & 0x3F));
+            else
+                r += static_cast<char>(0xE0 | (c >> 12)), r += static_cast<char>(0x80 | ((c >> 6) & 0x3F)),
+                    r += static_cast<char>(0x80 | (c & 0x3F));
+            return r;
         }
         case kw_strupr:
         case kw_strlwr: {

@@ -2,6 +2,8 @@
 // and the dispatch of directives. Loops and macros jump within cached token vectors.
 #include "Interpreter.h"
 
+#include <cmath>
+
 namespace pencil::sdl {
 
 const Token& Interpreter::rawAt(std::size_t ahead) const {
@@ -164,6 +166,8 @@ void Interpreter::runDirective(const Token& d) {
     case kw_else:
     case kw_elseif: {
         Frame& f = frames_.back();
+        if (d.keyword == kw_else && !f.blocks.empty() && f.blocks.back().kind == Block::Case)
+            return; // a taken #case falls through into the #else body, as in POV-Ray
         if (f.blocks.empty() || (f.blocks.back().kind != Block::If && f.blocks.back().kind != Block::Case))
             error(d, "#" + spelling(d) + " without a matching #if");
         // We were in a branch that was taken: everything up to the #end is skipped.
@@ -198,7 +202,13 @@ void Interpreter::runDirective(const Token& d) {
         // Leave the innermost #switch clause or loop, closing the #if blocks on the way.
         for (;;) {
             Frame& f = frames_.back();
-            if (f.blocks.empty()) error(d, "#break outside of a #switch, #while or #for");
+            if (f.blocks.empty() && f.kind == Frame::Macro) { // #break returns from a macro
+                scopes_.resize(f.scopeDepth);
+                frames_.pop_back();
+                --macroDepth_;
+                return;
+            }
+            if (f.blocks.empty()) error(d, "#break outside of a #switch, #while, #for or macro");
             Block b = f.blocks.back();
             if (b.kind == Block::While || b.kind == Block::For) {
                 if (b.endPos) frames_.back().pos = b.endPos;
@@ -225,15 +235,11 @@ void Interpreter::runDirective(const Token& d) {
 }
 
 bool Interpreter::parseCondition(const Token& d) {
-    double v;
-    if (lookahead().is(Punct::LParen)) {
-        next();
-        v = parseFloat();
-        expect(Punct::RParen, ("to close the condition of #" + spelling(d)).c_str());
-    } else {
-        v = parseFloat();
-    }
-    return v != 0.0;
+    Token at = lookahead();
+    Numeric n = parseExpression(); // conditions are parenthesised: the full grammar applies
+    if (!n.isFloat()) error(at, "the condition of #" + spelling(d) + " must be a float");
+    double v = n.v[0];
+    return std::abs(v) > 1e-10;
 }
 
 Token Interpreter::skipConditional(const Token& from, bool stopAtElse, bool stopAtCase) {
@@ -360,9 +366,9 @@ void Interpreter::directiveFor(const Token& d) {
     double step = 1.0;
     if (accept(Punct::Comma)) step = parseFloat();
     Token rp = expect(Punct::RParen, "to close #for");
-    if (step == 0.0) error(rp, "#for step must not be zero");
-    declare(name.symbol, Numeric::scalar(start), false, name);
-    bool run = step > 0 ? start <= end : start >= end;
+    if (std::abs(step) < 1e-10) error(rp, "#for step must not be zero");
+    declare(name.symbol, Numeric::scalar(start), true, name); // like #local, as POV-Ray
+    bool run = step > 0 ? start <= end + 1e-10 : start >= end - 1e-10;
     if (run) {
         Block b{Block::For, d};
         b.conditionPos = frames_.back().pos;
@@ -376,9 +382,10 @@ void Interpreter::directiveFor(const Token& d) {
 }
 
 void Interpreter::directiveSwitch(const Token& d) {
-    bool paren = accept(Punct::LParen);
-    double value = parseFloat();
-    if (paren) expect(Punct::RParen, "to close #switch");
+    Token at = lookahead();
+    Numeric sv = parseExpression();
+    if (!sv.isFloat()) error(at, "the value of #switch must be a float");
+    double value = sv.v[0];
     for (;;) {
         Token stop = skipConditional(d, true, true);
         if (stop.keyword == kw_end) return;
@@ -386,10 +393,11 @@ void Interpreter::directiveSwitch(const Token& d) {
         if (stop.keyword == kw_else) {
             match = true;
         } else if (stop.keyword == kw_case) {
-            expect(Punct::LParen, "after #case");
-            double c = parseFloat();
-            expect(Punct::RParen, "to close #case");
-            match = c == value;
+            Token cat = lookahead();
+            Numeric cv = parseExpression();
+            if (!cv.isFloat()) error(cat, "the value of #case must be a float");
+            double c = cv.v[0];
+            match = std::abs(c - value) < 1e-10;
         } else if (stop.keyword == kw_range) {
             expect(Punct::LParen, "after #range");
             double lo = parseFloat();
@@ -446,7 +454,7 @@ void Interpreter::directiveEnd(const Token& d) {
         if (!n || !n->isFloat()) error(b.where, "the #for loop variable is no longer a float");
         double v = n->v[0] + b.forStep;
         n->v[0] = v;
-        if (b.forStep > 0 ? v <= b.forEnd : v >= b.forEnd) {
+        if (b.forStep > 0 ? v <= b.forEnd + 1e-10 : v >= b.forEnd - 1e-10) {
             f.pos = b.conditionPos;
         } else {
             f.blocks.pop_back();
@@ -469,17 +477,14 @@ void Interpreter::directiveMacro(const Token& d) {
     if (!rawAt(0).is(Punct::RParen)) {
         for (;;) {
             Token p = rawNext();
-            bool optional = false;
-            if (p.is(kw_optional)) {
-                optional = true;
-                p = rawNext();
-            }
             if (p.kind != TokenKind::Identifier) unexpected(p, "a parameter name");
             m->params.push_back(p.symbol);
-            m->optional.push_back(optional);
-            Token sep = rawNext();
-            if (sep.is(Punct::RParen)) break;
-            if (!sep.is(Punct::Comma)) unexpected(sep, "',' or ')' in the parameter list");
+            m->optional.push_back(false);
+            if (rawAt(0).is(Punct::Comma)) rawNext(); // commas between parameters are optional
+            if (rawAt(0).is(Punct::RParen)) {
+                rawNext();
+                break;
+            }
         }
     } else {
         rawNext();
@@ -509,30 +514,22 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
                     goto separator;
                 }
             }
-            if (lookahead().is(Punct::Comma) || lookahead().is(Punct::RParen)) {
-                args.push_back(nullptr); // empty argument: an omitted optional parameter
-            } else {
+            {
                 auto s = std::make_shared<Symbol>();
                 s->value = parseRValue();
                 s->declaredAt = locationOf(name);
                 args.push_back(std::move(s));
             }
         separator:
-            Token sep = next();
-            if (sep.is(Punct::RParen)) break;
-            if (!sep.is(Punct::Comma)) unexpected(sep, "',' or ')' in the macro arguments");
+            if (accept(Punct::RParen)) break;
+            accept(Punct::Comma); // commas between arguments are optional
+            if (lookahead().kind == TokenKind::EndOfInput) unexpected(lookahead(), "')' to end the macro arguments");
         }
     }
-    if (args.size() > m.params.size())
-        error(name, "macro '" + spelling(name) + "' takes " + std::to_string(m.params.size()) +
-                        " parameters but " + std::to_string(args.size()) + " were given (declared at " +
-                        m.where.str() + ")");
-    for (std::size_t i = 0; i < m.params.size(); ++i) {
-        bool missing = i >= args.size() || !args[i];
-        if (missing && !m.optional[i])
-            error(name, "macro '" + spelling(name) + "' is missing the parameter '" +
-                            interner_.name(m.params[i]) + "' (declared at " + m.where.str() + ")");
-    }
+    if (args.size() != m.params.size())
+        error(name, "macro '" + spelling(name) + "' takes " + std::to_string(m.params.size()) + " parameter" +
+                        (m.params.size() == 1 ? "" : "s") + " but " + std::to_string(args.size()) +
+                        (args.size() == 1 ? " was" : " were") + " given (declared at " + m.where.str() + ")");
     if (macroDepth_ + 1 > options_.maxMacroDepth)
         error(name, "macro calls nested deeper than " + std::to_string(options_.maxMacroDepth) +
                         " (runaway recursion?)");

@@ -101,7 +101,6 @@ using Value = std::variant<std::monostate, Numeric, std::string, std::shared_ptr
 struct ArrayValue {
     std::vector<int> dims;
     std::vector<Value> elements; // row-major; monostate = not yet initialised
-    bool mixed = false;
 };
 
 const char* typeName(const Value& v);
