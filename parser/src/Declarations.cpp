@@ -66,6 +66,31 @@ std::shared_ptr<Symbol> Interpreter::lookupChecked(const Token& ident) {
 // #declare overwrites an existing identifier wherever it lives (so a macro parameter passed by
 // reference is written through) and otherwise creates a global; #local always writes the
 // innermost table.
+Value Interpreter::valueOf(const Token& ident) {
+    auto sym = lookupChecked(ident);
+    auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
+    if (!arr || !lookahead().is(Punct::LBracket)) return sym->value;
+    const ArrayValue& a = **arr;
+    std::size_t index = 0;
+    for (std::size_t dim = 0; dim < a.dims.size(); ++dim) {
+        Token lb = next();
+        if (!lb.is(Punct::LBracket)) unexpected(lb, "'[' for the next array index");
+        Token at = lookahead();
+        double i = parseFloat();
+        expect(Punct::RBracket, "after the array index");
+        long k = static_cast<long>(std::floor(i + 1e-10));
+        if (i < -1e-10) error(at, "negative array index for '" + spelling(ident) + "'");
+        if (k >= a.dims[dim])
+            error(at, "array index " + std::to_string(k) + " out of range for '" + spelling(ident) + "' (size " +
+                          std::to_string(a.dims[dim]) + ")");
+        index = index * a.dims[dim] + static_cast<std::size_t>(k);
+    }
+    const Value& e = a.elements[index];
+    if (std::holds_alternative<std::monostate>(e))
+        error(ident, "array element of '" + spelling(ident) + "' used before it was initialised");
+    return e;
+}
+
 void Interpreter::declare(std::uint32_t name, Value value, bool local, const Token& at) {
     if (local) {
         auto& scope = scopes_.back();
@@ -213,7 +238,17 @@ Value Interpreter::parseRValue(bool allowObjects) {
         }
         switch (t.keyword) {
         case kw_light_source: return parseLight(t);
-        case kw_texture: return parseTexture(t);
+        case kw_texture: {
+            auto tex = parseTexture(t);
+            // "texture { A } texture { B }" declares a layered texture.
+            while (lookahead().is(kw_texture)) {
+                Token more = next();
+                auto top = std::make_shared<TextureItem>(*parseTexture(more));
+                top->unsupported.push_back(Unsupported{"layered textures", locationOf(more)});
+                tex = top;
+            }
+            return tex;
+        }
         case kw_pigment: return parsePigment(t);
         case kw_finish: return parseFinish(t);
         case kw_interior: return parseInterior(t);

@@ -211,6 +211,7 @@ Numeric ExpressionParser::vectorLiteral(const Token& open) {
         r.v[r.size++] = c.v[0];
         if (in_.accept(Punct::Greater)) break;
         in_.accept(Punct::Comma); // commas between components are optional
+        if (in_.accept(Punct::Greater)) break; // a trailing comma is accepted
         if (in_.lookahead().kind == TokenKind::EndOfInput) in_.unexpected(in_.lookahead(), "'>' to close the vector");
     }
     if (r.size < 2) in_.error(open, "a vector needs at least 2 components");

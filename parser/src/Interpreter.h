@@ -45,6 +45,7 @@ public:
     // ---- symbols ----
     std::shared_ptr<Symbol> lookup(std::uint32_t name) const;
     std::shared_ptr<Symbol> lookupChecked(const Token& ident);
+    Value valueOf(const Token& ident); // the identifier's value; array elements indexed by [..]
     void declare(std::uint32_t name, Value value, bool local, const Token& at);
 
     // ---- expressions (Expressions.cpp, Builtins.cpp, Strings.cpp) ----

@@ -156,7 +156,11 @@ private:
             advance();
             // "# declare" is allowed: spaces between the hash and the word.
             while (peek() == ' ' || peek() == '\t') advance();
-            if (!isIdentStart(peek())) fail(line, col, "expected a directive name after '#'");
+            if (!isIdentStart(peek())) {
+                // POV-Ray ignores a '#' that no directive name follows.
+                f_.strayHashes.push_back({line, col});
+                return;
+            }
             std::size_t b = pos_;
             while (pos_ < text_.size() && isIdentChar(text_[pos_])) advance();
             std::string_view word(text_.data() + b, pos_ - b);

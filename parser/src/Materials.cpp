@@ -16,9 +16,13 @@ bool startsNumeric(Interpreter& in, const Token& t) {
     case TokenKind::Identifier: {
         auto sym = in.lookup(t.symbol);
         if (!sym) return false;
+        if (auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value)) {
+            for (const auto& e : (*arr)->elements)
+                if (!std::holds_alternative<std::monostate>(e)) return std::holds_alternative<Numeric>(e);
+            return false;
+        }
         return std::holds_alternative<Numeric>(sym->value) ||
-               std::holds_alternative<std::shared_ptr<const FunctionDef>>(sym->value) ||
-               std::holds_alternative<std::shared_ptr<ArrayValue>>(sym->value);
+               std::holds_alternative<std::shared_ptr<const FunctionDef>>(sym->value);
     }
     case TokenKind::Keyword:
         switch (t.keyword) {
@@ -91,8 +95,8 @@ std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
             continue;
         }
         if (first && t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            if (auto* pig = std::get_if<std::shared_ptr<const PigmentItem>>(&sym->value)) {
+            Value symValue = valueOf(t);
+            if (auto* pig = std::get_if<std::shared_ptr<const PigmentItem>>(&symValue)) {
                 *p = **pig;
                 continue;
             }
@@ -135,6 +139,11 @@ std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
             skipBlock(lb);
             return p;
         }
+        if (t.is(kw_function)) {
+            record(p->unsupported, *this, t, "function pattern in a pigment");
+            skipBlock(lb);
+            return p;
+        }
         if (t.is(kw_pigment)) {
             // pigment { pigment_id } written with the keyword (rare but valid for maps); not supported
             record(p->unsupported, *this, t, "nested pigment");
@@ -156,12 +165,12 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
         if (first && t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            if (auto* id = std::get_if<std::shared_ptr<const FinishItem>>(&sym->value)) {
+            Value symValue = valueOf(t);
+            if (auto* id = std::get_if<std::shared_ptr<const FinishItem>>(&symValue)) {
                 *f = **id;
                 continue;
             }
-            error(t, "expected a finish identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+            error(t, "expected a finish identifier, but '" + spelling(t) + "' is " + typeName(symValue));
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a finish item or '}'");
         switch (t.keyword) {
@@ -246,12 +255,12 @@ std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) 
         Token t = next();
         if (t.is(Punct::RBrace)) break;
         if (first && t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            if (auto* id = std::get_if<std::shared_ptr<const InteriorItem>>(&sym->value)) {
+            Value symValue = valueOf(t);
+            if (auto* id = std::get_if<std::shared_ptr<const InteriorItem>>(&symValue)) {
                 *in = **id;
                 continue;
             }
-            error(t, "expected an interior identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+            error(t, "expected an interior identifier, but '" + spelling(t) + "' is " + typeName(symValue));
         }
         if (t.is(kw_ior)) {
             Token at = lookahead();
@@ -286,12 +295,12 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
             continue;
         }
         if (first && t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            if (auto* id = std::get_if<std::shared_ptr<const TextureItem>>(&sym->value)) {
+            Value symValue = valueOf(t);
+            if (auto* id = std::get_if<std::shared_ptr<const TextureItem>>(&symValue)) {
                 *tex = **id;
                 continue;
             }
-            error(t, "expected a texture identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+            error(t, "expected a texture identifier, but '" + spelling(t) + "' is " + typeName(symValue));
         }
         if (t.is(kw_pigment)) {
             auto p = parsePigment(t);
@@ -332,12 +341,12 @@ std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) 
             continue;
         }
         if (first && t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            if (auto* id = std::get_if<std::shared_ptr<const MaterialItem>>(&sym->value)) {
+            Value symValue = valueOf(t);
+            if (auto* id = std::get_if<std::shared_ptr<const MaterialItem>>(&symValue)) {
                 *m = **id;
                 continue;
             }
-            error(t, "expected a material identifier, but '" + spelling(t) + "' is " + typeName(sym->value));
+            error(t, "expected a material identifier, but '" + spelling(t) + "' is " + typeName(symValue));
         }
         if (t.is(kw_texture)) {
             auto tex = parseTexture(t);

@@ -97,9 +97,9 @@ bool Interpreter::parseTransformModifier(const Token& t, Transform& out) {
         }
         Token id = next();
         if (id.kind != TokenKind::Identifier) unexpected(id, "a transform identifier or '{'");
-        auto sym = lookupChecked(id);
-        auto* tr = std::get_if<std::shared_ptr<const Transform>>(&sym->value);
-        if (!tr) error(id, "'" + spelling(id) + "' is " + typeName(sym->value) + ", not a transform");
+        Value symValue = valueOf(id);
+        auto* tr = std::get_if<std::shared_ptr<const Transform>>(&symValue);
+        if (!tr) error(id, "'" + spelling(id) + "' is " + typeName(symValue) + ", not a transform");
         out = **tr;
         return true;
     }
@@ -118,9 +118,9 @@ std::shared_ptr<const Transform> Interpreter::parseTransformBlock(const Token& k
             continue;
         }
         if (t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            auto* tr = std::get_if<std::shared_ptr<const Transform>>(&sym->value);
-            if (!tr) error(t, "'" + spelling(t) + "' is " + typeName(sym->value) + ", not a transform");
+            Value symValue = valueOf(t);
+            auto* tr = std::get_if<std::shared_ptr<const Transform>>(&symValue);
+            if (!tr) error(t, "'" + spelling(t) + "' is " + typeName(symValue) + ", not a transform");
             total = total.then(**tr);
             continue;
         }
@@ -139,16 +139,16 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
     if (kw.is(kw_object)) {
         Token t = next();
         if (t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            if (auto* o = std::get_if<std::shared_ptr<const ObjectNode>>(&sym->value)) {
+            Value symValue = valueOf(t);
+            if (auto* o = std::get_if<std::shared_ptr<const ObjectNode>>(&symValue)) {
                 node = cloneNode(**o);
-            } else if (auto* l = std::get_if<std::shared_ptr<const LightItem>>(&sym->value)) {
+            } else if (auto* l = std::get_if<std::shared_ptr<const LightItem>>(&symValue)) {
                 node = std::make_shared<ObjectNode>();
                 node->light = *l;
                 node->object.kind = ObjectKind::Union;
                 node->object.shape = CsgShape{};
             } else {
-                error(t, "'" + spelling(t) + "' is " + typeName(sym->value) + ", not an object");
+                error(t, "'" + spelling(t) + "' is " + typeName(symValue) + ", not an object");
             }
         } else if (isObjectStart(t)) {
             node = parseObject(t);

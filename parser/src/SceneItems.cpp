@@ -22,9 +22,9 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
         if (first && t.kind == TokenKind::Identifier) {
-            auto sym = lookupChecked(t);
-            auto* c = std::get_if<std::shared_ptr<const Camera>>(&sym->value);
-            if (!c) error(t, "'" + spelling(t) + "' is " + typeName(sym->value) + ", not a camera");
+            Value symValue = valueOf(t);
+            auto* c = std::get_if<std::shared_ptr<const Camera>>(&symValue);
+            if (!c) error(t, "'" + spelling(t) + "' is " + typeName(symValue) + ", not a camera");
             *cam = **c;
             continue;
         }
@@ -37,6 +37,10 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         if (t.kind != TokenKind::Keyword) unexpected(t, "a camera modifier or '}'");
         switch (t.keyword) {
         case kw_perspective: break;
+        case kw_cylinder:
+            unsupported(t, "cylinder camera");
+            parseFloat();
+            break;
         case kw_location: location = parseVector3(); break;
         case kw_look_at: lookAt = parseVector3(); break;
         case kw_direction: direction = parseVector3(); break;
@@ -103,8 +107,8 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
     Token first = next();
     bool fromId = false;
     if (first.kind == TokenKind::Identifier) {
-        auto sym = lookupChecked(first);
-        if (auto* li = std::get_if<std::shared_ptr<const LightItem>>(&sym->value)) {
+        Value symValue = valueOf(first);
+        if (auto* li = std::get_if<std::shared_ptr<const LightItem>>(&symValue)) {
             *item = **li;
             fromId = true;
         }

@@ -32,6 +32,10 @@ struct SourceFile {
     std::vector<std::uint32_t> lineStarts; // offsets of each line, for caret display
     std::vector<Token> tokens;             // always ends with EndOfInput
     std::vector<std::string> strings;      // string literal contents (escapes processed)
+    struct Position {
+        std::uint32_t line, column;
+    };
+    std::vector<Position> strayHashes; // '#' without a directive name (ignored, warned about)
 
     std::string_view lineText(std::uint32_t line) const;
 };

@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+"""POV-Ray's distribution scenes (package povray-examples) against pencil's parser.
+
+  distribution.py scan  --pencil BIN [--examples DIR] [--write LIST]
+      parse every scene, report which parse and what blocks the others (by feature),
+      and optionally write the list of scenes that parse with only supported features.
+  distribution.py check --pencil BIN --list LIST
+      parse every scene of the list; each must parse (used by the test suite).
+"""
+import argparse
+import collections
+import concurrent.futures
+import os
+import re
+import subprocess
+import sys
+
+EXAMPLES = "/usr/share/doc/povray/examples"
+
+
+def parse(pencil, path):
+    try:
+        r = subprocess.run([pencil, "parse", os.path.basename(path)], cwd=os.path.dirname(path),
+                           capture_output=True, text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        return False, "timeout after 120 s"
+    if r.returncode == 0:
+        return True, ""
+    first = next((l for l in r.stderr.splitlines() if ": error: " in l), r.stderr.strip()[:200])
+    return False, first
+
+
+def reason(message):
+    m = re.search(r"unsupported feature '([^']+)'", message)
+    if m:
+        return "unsupported: " + m.group(1).split(" in ")[0]
+    m = re.search(r"error: (.*)", message)
+    return "error: " + (m.group(1)[:90] if m else message[:90])
+
+
+def scenes_under(root):
+    found = []
+    for dirpath, _, files in os.walk(root):
+        for f in files:
+            if f.endswith(".pov"):
+                found.append(os.path.join(dirpath, f))
+    return sorted(found)
+
+
+def scan(args):
+    if not os.path.isdir(args.examples):
+        print(f"no distribution scenes at {args.examples}: install povray-examples")
+        return 1
+    scenes = scenes_under(args.examples)
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        results = list(pool.map(lambda p: (p, *parse(args.pencil, p)), scenes))
+    ok = [p for p, good, _ in results if good]
+    reasons = collections.Counter(reason(msg) for _, good, msg in results if not good)
+    print(f"{len(ok)} of {len(scenes)} distribution scenes parse with only supported features\n")
+    print("what blocks the others (first error of each scene):")
+    for r, n in reasons.most_common():
+        print(f"  {n:4d}  {r}")
+    if args.verbose:
+        for p, good, msg in results:
+            if not good:
+                print(f"{os.path.relpath(p, args.examples)}: {msg}")
+    if args.write:
+        with open(args.write, "w") as f:
+            f.write("# POV-Ray 3.7 distribution scenes (povray-examples) that use only supported features.\n")
+            f.write("# Paths are relative to " + EXAMPLES + "; regenerate with scripts/distribution.py scan --write.\n")
+            for p in ok:
+                f.write(os.path.relpath(p, args.examples) + "\n")
+    return 0
+
+
+def check(args):
+    with open(args.list) as f:
+        names = [l.strip() for l in f if l.strip() and not l.startswith("#")]
+    if not os.path.isdir(args.examples):
+        print(f"no distribution scenes at {args.examples}: install povray-examples")
+        print(f"0 passed, {len(names)} failed")
+        return 1
+    passed = failed = 0
+    with concurrent.futures.ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        results = list(pool.map(lambda n: (n, *parse(args.pencil, os.path.join(args.examples, n))), names))
+    for name, good, msg in results:
+        if good:
+            passed += 1
+        else:
+            failed += 1
+            print(f"FAIL {name}: {msg}")
+    print(f"{passed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = ap.add_subparsers(dest="command", required=True)
+    s = sub.add_parser("scan")
+    s.add_argument("--pencil", required=True)
+    s.add_argument("--examples", default=EXAMPLES)
+    s.add_argument("--write")
+    s.add_argument("-v", "--verbose", action="store_true")
+    c = sub.add_parser("check")
+    c.add_argument("--pencil", required=True)
+    c.add_argument("--examples", default=EXAMPLES)
+    c.add_argument("--list", required=True)
+    args = ap.parse_args()
+    args.pencil = os.path.abspath(args.pencil)
+    return scan(args) if args.command == "scan" else check(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
