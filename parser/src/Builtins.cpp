@@ -83,6 +83,10 @@ Numeric ExpressionParser::colourKeyword(const Token& kw) {
 
 Numeric ExpressionParser::callUserFunction(const Token& name, const FunctionDef& f) {
     std::vector<Numeric> args = arguments(name, 0, 64);
+    if (f.transform) {
+        if (args.size() != 3) in_.error(name, "a transform function takes 3 arguments");
+        return Numeric::vector3(f.transform->point(Vec3(args[0].v[0], args[1].v[0], args[2].v[0])));
+    }
     if (f.internal >= 0)
         in_.error(name, "'" + in_.spelling(name) + "' is POV-Ray's internal function " + std::to_string(f.internal) +
                             ", which is not supported");
@@ -208,7 +212,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     }
     case kw_min:
     case kw_max: {
-        auto a = arguments(fn, 2, 1000);
+        auto a = arguments(fn, 1, 1000);
         double r = requireFloat(in_, fn, a[0], 1);
         for (std::size_t i = 1; i < a.size(); ++i) {
             double x = requireFloat(in_, fn, a[i], static_cast<int>(i + 1));

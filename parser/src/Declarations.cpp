@@ -340,6 +340,12 @@ Value Interpreter::parseRValue(bool allowObjects) {
                 expect(Punct::RBrace, "to close the function body");
                 return std::shared_ptr<const FunctionDef>(f);
             }
+            if (fr.pos < fr.end && toks[fr.pos].is(kw_transform)) {
+                Token tk = next();
+                f->transform = *parseTransformBlock(tk);
+                expect(Punct::RBrace, "to close the function body");
+                return std::shared_ptr<const FunctionDef>(f);
+            }
             if (fr.pos < fr.end && toks[fr.pos].kind == TokenKind::Keyword &&
                 (toks[fr.pos].keyword == kw_pigment || toks[fr.pos].keyword == kw_unsupported)) {
                 Token what = toks[fr.pos];
@@ -430,6 +436,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
 }
 
 void Interpreter::includeFile(const Token& d) {
+    Token nameAt = lookahead();
     std::string name = parseString();
     namespace fs = std::filesystem;
     std::vector<std::string> searched;
@@ -454,7 +461,7 @@ void Interpreter::includeFile(const Token& d) {
     if (found.empty()) {
         std::string list;
         for (const auto& s : searched) list += (list.empty() ? "" : ", ") + s;
-        error(d, "cannot find include file \"" + name + "\" (searched: " + list + ")");
+        error(nameAt, "cannot find include file \"" + name + "\" (searched: " + list + ")");
     }
     if (includeDepth_ + 1 > options_.maxIncludeDepth)
         error(d, "#include nested deeper than " + std::to_string(options_.maxIncludeDepth) + " files");

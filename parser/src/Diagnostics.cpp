@@ -124,6 +124,11 @@ void Interpreter::unexpected(const Token& t, const char* expected) {
     error(t, msg);
 }
 
+void Interpreter::unclosed(const Token& end, const Token& keyword, const Token& brace) {
+    error(end, "expected '}' to close the '" + spelling(keyword) + "' block opened at " + locationOf(brace).str() +
+                   ", found end of input");
+}
+
 void Interpreter::unsupported(const Token& at, const std::string& feature) {
     if (!options_.skipUnsupported)
         error(at, "unsupported feature '" + feature + "' (use --skip-unsupported to leave it out)");

@@ -39,6 +39,7 @@ public:
     void warning(const Token& at, const std::string& message);
     void warning(const SourceLocation& at, const std::string& message);
     [[noreturn]] void unexpected(const Token& t, const char* expected);
+    [[noreturn]] void unclosed(const Token& end, const Token& keyword, const Token& brace);
     void unsupported(const Token& at, const std::string& feature); // error, or warning when skipping
     std::string suggestIdentifier(const std::string& name, bool keywords = false) const;
 
@@ -153,7 +154,7 @@ private:
     std::set<std::string> warningsShown_;
     int macroDepth_ = 0;
     int includeDepth_ = 0;
-    double languageVersion_ = 3.62;
+    double languageVersion_ = 3.7; // what `version` reads before any #version
     bool versionSet_ = false;
     Token eofToken_;
     Token currentFunctionEnd_;

@@ -89,6 +89,7 @@ std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         Transform tr;
         if (parseTransformModifier(t, tr)) {
             p->value.transform = p->value.transform.then(tr);
@@ -164,6 +165,7 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         if (first && t.kind == TokenKind::Identifier) {
             Value symValue = valueOf(t);
             if (auto* id = std::get_if<std::shared_ptr<const FinishItem>>(&symValue)) {
@@ -247,13 +249,14 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
 }
 
 std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) {
-    expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
     auto in = std::make_shared<InteriorItem>();
     Interior& i = in->value;
     bool first = true;
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         if (first && t.kind == TokenKind::Identifier) {
             Value symValue = valueOf(t);
             if (auto* id = std::get_if<std::shared_ptr<const InteriorItem>>(&symValue)) {
@@ -289,6 +292,7 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         Transform tr;
         if (parseTransformModifier(t, tr)) {
             tex->value.pigment.transform = tex->value.pigment.transform.then(tr);
@@ -325,12 +329,13 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
 }
 
 std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) {
-    expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
     auto m = std::make_shared<MaterialItem>();
     bool first = true;
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         Transform tr;
         if (parseTransformModifier(t, tr)) {
             if (m->texture) {

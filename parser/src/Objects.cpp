@@ -108,11 +108,12 @@ bool Interpreter::parseTransformModifier(const Token& t, Transform& out) {
 }
 
 std::shared_ptr<const Transform> Interpreter::parseTransformBlock(const Token& kw) {
-    expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
     Transform total;
     for (;;) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         if (t.is(kw_inverse)) {
             total = total.inverted();
             continue;
@@ -247,6 +248,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
     for (;;) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         Transform tr;
         if (parseTransformModifier(t, tr)) {
             transformNode(*node, tr);

@@ -9,7 +9,7 @@ namespace pencil::sdl {
 bool startsNumericValue(Interpreter& in, const Token& t);
 
 std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
-    expect(Punct::LBrace, "after 'camera'");
+    Token lb = expect(Punct::LBrace, "after 'camera'");
     auto cam = std::make_shared<Camera>();
     cam->location = locationOf(kw);
     // POV-Ray parses every modifier first, then applies them in a fixed order.
@@ -21,6 +21,7 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         if (first && t.kind == TokenKind::Identifier) {
             Value symValue = valueOf(t);
             auto* c = std::get_if<std::shared_ptr<const Camera>>(&symValue);
@@ -100,7 +101,7 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
 }
 
 std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
-    expect(Punct::LBrace, "after 'light_source'");
+    Token lb = expect(Punct::LBrace, "after 'light_source'");
     auto item = std::make_shared<LightItem>();
     LightSource& l = item->light;
     l.location = locationOf(kw);
@@ -122,6 +123,7 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
     for (;;) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         Transform tr;
         if (parseTransformModifier(t, tr)) {
             l.position = tr.point(l.position);
@@ -164,11 +166,12 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
 }
 
 void Interpreter::parseGlobalSettings(const Token& kw) {
-    expect(Punct::LBrace, "after 'global_settings'");
+    Token lb = expect(Punct::LBrace, "after 'global_settings'");
     Settings& s = scene_.settings;
     for (;;) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         if (t.kind != TokenKind::Keyword) unexpected(t, "a global setting or '}'");
         switch (t.keyword) {
         case kw_assumed_gamma: {

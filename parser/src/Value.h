@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <variant>
@@ -85,6 +86,7 @@ struct FunctionDef {
     std::size_t begin = 0, end = 0;    // body tokens, braces excluded
     std::unordered_map<std::uint32_t, Numeric> captures; // identifiers bound at declaration
     int internal = -1;                 // function { internal(N) }: not available here
+    std::optional<Transform> transform; // function { transform { ... } }: a vector function
     SourceLocation where;
 };
 

@@ -81,7 +81,7 @@ TEST_CASE("#version sets the version identifier", "[directives]") {
           "3.50\n3.70\n");
 }
 
-TEST_CASE("-D declarations are visible to the scene", "[directives]") {
+TEST_CASE("command-line declarations (-D NAME=VALUE) are visible to the scene", "[directives]") {
     ParseOptions o;
     o.declares = {{"Size", "2.5"}, {"Name", "\"hi\""}};
     CHECK(debugOutput("#debug concat(str(Size, 0, 1), Name)\n", o) == "2.5hi\n");

@@ -43,7 +43,7 @@ TEST_CASE("a missing include lists the folders searched", "[errors]") {
     ParseOptions o;
     o.includeDirs = {"/nonexistent-dir"};
     std::string e = errorOf("#version 3.7;\n#include \"nope.inc\"\n", o);
-    CHECK(e.find("test.pov:2:1: error: cannot find include file \"nope.inc\"") == 0);
+    CHECK(e.find("test.pov:2:10: error: cannot find include file \"nope.inc\"") == 0);
     CHECK(e.find("/nonexistent-dir") != std::string::npos);
 }
 
@@ -55,7 +55,7 @@ TEST_CASE("runaway loops and recursion stop with a located error", "[errors][lim
 }
 
 TEST_CASE("unclosed constructs", "[errors]") {
-    CHECK(errorOf("#version 3.7;\nsphere { 0, 1\n").find("test.pov:3:1: error: expected an object modifier or '}'") == 0);
+    CHECK(errorOf("#version 3.7;\nsphere { 0, 1\n").find("test.pov:3:1: error: expected '}' to close the 'sphere' block opened at test.pov:2:8") == 0);
     CHECK(errorOf("#version 3.7;\n#if (1)\nsphere { 0, 1 }\n").find("test.pov:2:1: error: missing #end") == 0);
     CHECK(errorOf("#version 3.7;\n/* open\n").find("test.pov:2:1: error: unterminated comment") == 0);
 }

@@ -143,7 +143,10 @@ TEST_CASE("a declared material with an unsupported feature fails only where used
 }
 
 TEST_CASE("the header comment gives the intended image size", "[scene]") {
-    auto s = parseSceneText("// -w640 -h480\nsphere { 0, 1 }\n", "h.pov");
+    std::ostringstream quiet;
+    ParseOptions o;
+    o.messages = &quiet;
+    auto s = parseSceneText("// -w640 -h480\nsphere { 0, 1 }\n", "h.pov", o);
     CHECK(*s.headerWidth == 640);
     CHECK(*s.headerHeight == 480);
 }

@@ -160,7 +160,9 @@ struct Camera {
 };
 
 struct Settings {
-    double languageVersion = 3.62; // without #version POV-Ray 3.7 parses as 3.62
+    // `version` at the end of parsing. Without any #version (versionSet false) POV-Ray 3.7
+    // reads 3.7 but lights and gammas the scene the legacy (3.62) way.
+    double languageVersion = 3.7;
     bool versionSet = false;
     std::optional<double> assumedGamma;
     int maxTraceLevel = 5;

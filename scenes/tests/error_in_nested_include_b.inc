@@ -1,0 +1,2 @@
+// helper for error_in_nested_include.pov
+#include "error_in_nested_include_a.inc"

@@ -1,0 +1,27 @@
+// Operator precedence and associativity; values come from real POV-Ray.
+// (POV-Ray parses comparisons, & | and ?: only inside parentheses.)
+// expect debug-matches-povray
+#version 3.7;
+#macro P(V) #debug concat("@@", str(V, 0, 9), "\n") #end
+P(1 + 2 * 3)
+P((1 + 2) * 3)
+P(10 - 4 - 3)
+P(64 / 4 / 2)
+P(2 * 3 / 4)
+P(-2 * -3)
+P(- - 4)
+P(!0 + 1)
+P((1 + 2 < 4))
+P((3 < 2 + 2 = 1))
+P((1 = 1 & 0 = 0))
+P((0 & 1 | 1))
+P((2 > 1 ? 10 : 20))
+P((0 ? 1 : 0 ? 2 : 3))
+P((1 + (0 ? 5 : 6) * 2))
+P((5 >= 5))
+P((5 <= 4))
+P((5 != 4))
+P(-3 * 2 + 10 / 4)
+P(1e2 + 2.5E-1 + .5)
+P(2 - -1)
+P(+7)

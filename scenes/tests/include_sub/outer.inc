@@ -1,0 +1,3 @@
+// helper for include_search_including_folder.pov
+#include "inner.inc"
+#debug "outer done\n"
