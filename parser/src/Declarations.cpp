@@ -199,7 +199,7 @@ std::vector<int> Interpreter::parseArrayDims(const Token& at) {
         if (dims.size() == 5) error(sizeAt, "arrays have at most 5 dimensions");
         dims.push_back(static_cast<int>(n));
         total *= static_cast<std::size_t>(n);
-        if (total > 100'000'000) error(sizeAt, "array of more than 100 million elements");
+        if (total > 10'000'000) error(sizeAt, "array of more than 10 million elements");
     }
     if (dims.empty()) unexpected(lookahead(), "'[' with the array size");
     (void)at;
@@ -231,6 +231,7 @@ bool Interpreter::isObjectStart(const Token& t) { return t.kind == TokenKind::Ke
 
 Value Interpreter::parseRValue(bool allowObjects) {
     Token t = next();
+    NestingGuard guard(*this, t);
     if (t.kind == TokenKind::Keyword) {
         if (isObjectKeyword(t.keyword)) {
             if (!allowObjects) unexpected(t, "a value");

@@ -59,8 +59,17 @@ std::string caretLines(const SourceFile& file, std::uint32_t line, std::uint32_t
     std::string shown(text);
     for (char& c : shown)
         if (c == '\t' || static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = ' ';
-    std::string caret(column > 0 ? column - 1 : 0, ' ');
-    return "    " + shown + "\n    " + caret + "^\n";
+    std::size_t col = column > 0 ? column - 1 : 0;
+    // Very long lines (generated scenes, garbage) are shown as a window around the caret.
+    constexpr std::size_t kWindow = 70;
+    if (shown.size() > 2 * kWindow) {
+        std::size_t begin = col > kWindow ? col - kWindow : 0;
+        std::string cut = shown.substr(begin, 2 * kWindow);
+        std::string prefix = begin > 0 ? "..." : "";
+        shown = prefix + cut + (begin + 2 * kWindow < shown.size() ? "..." : "");
+        col = col - begin + prefix.size();
+    }
+    return "    " + shown + "\n    " + std::string(col, ' ') + "^\n";
 }
 
 } // namespace

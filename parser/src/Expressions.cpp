@@ -220,6 +220,7 @@ Numeric ExpressionParser::vectorLiteral(const Token& open) {
 
 Numeric ExpressionParser::primary() {
     Token t = in_.next();
+    Interpreter::NestingGuard guard(in_, t);
     switch (t.kind) {
     case TokenKind::Number: return Numeric::scalar(t.number);
     case TokenKind::Punct:

@@ -74,6 +74,23 @@ public:
     void skipBlock(const Token& open);      // skip a balanced { } block (directives still run)
     void skipUnsupportedItem(const Token& kw); // keyword [args] { ... }
 
+    // Bounds the C++ recursion of nested expressions, objects and values, so that hostile
+    // input ("((((..." a million deep) gets a located error instead of a stack overflow.
+    class NestingGuard {
+    public:
+        NestingGuard(Interpreter& in, const Token& at) : in_(in) {
+            if (++in_.nesting_ > kMaxNesting)
+                in_.error(at, "nested deeper than " + std::to_string(kMaxNesting) + " levels");
+        }
+        ~NestingGuard() { --in_.nesting_; }
+        NestingGuard(const NestingGuard&) = delete;
+        NestingGuard& operator=(const NestingGuard&) = delete;
+
+    private:
+        Interpreter& in_;
+    };
+    static constexpr int kMaxNesting = 2000;
+
     const ParseOptions& options() const { return options_; }
     Interner& interner() { return interner_; }
     std::ostream& messages() { return *messages_; }
@@ -153,6 +170,7 @@ private:
     std::vector<Scope> scopes_;
     std::set<std::string> warningsShown_;
     int macroDepth_ = 0;
+    int nesting_ = 0;
     int includeDepth_ = 0;
     double languageVersion_ = 3.7; // what `version` reads before any #version
     bool versionSet_ = false;

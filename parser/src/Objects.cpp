@@ -133,6 +133,7 @@ std::shared_ptr<const Transform> Interpreter::parseTransformBlock(const Token& k
 }
 
 std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
+    NestingGuard guard(*this, kw);
     Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
     std::shared_ptr<ObjectNode> node;
     auto comma = [&] { accept(Punct::Comma); }; // POV-Ray's commas between arguments are optional
