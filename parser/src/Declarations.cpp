@@ -70,24 +70,33 @@ Value Interpreter::valueOf(const Token& ident) {
     auto sym = lookupChecked(ident);
     auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
     if (!arr || !lookahead().is(Punct::LBracket)) return sym->value;
-    const ArrayValue& a = **arr;
+    return arrayElement(ident, **arr);
+}
+
+std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a) {
     std::size_t index = 0;
     for (std::size_t dim = 0; dim < a.dims.size(); ++dim) {
         Token lb = next();
-        if (!lb.is(Punct::LBracket)) unexpected(lb, "'[' for the next array index");
+        if (!lb.is(Punct::LBracket)) unexpected(lb, ("'[' to index the array '" + spelling(name) + "'").c_str());
         Token at = lookahead();
         double i = parseFloat();
         expect(Punct::RBracket, "after the array index");
-        long k = static_cast<long>(std::floor(i + 1e-10));
-        if (i < -1e-10) error(at, "negative array index for '" + spelling(ident) + "'");
+        // POV-Ray truncates (int)(i + 1e-10), so 1.9999999999999 is 2.
+        if (i < -1e-10) error(at, "negative array index for '" + spelling(name) + "'");
+        double k = std::floor(i + 1e-10);
         if (k >= a.dims[dim])
-            error(at, "array index " + std::to_string(k) + " out of range for '" + spelling(ident) + "' (size " +
-                          std::to_string(a.dims[dim]) + ")");
-        index = index * a.dims[dim] + static_cast<std::size_t>(k);
+            error(at, "array index " + std::to_string(static_cast<long long>(std::min(k, 9e18))) + " out of range for '" +
+                          spelling(name) + "' (size " + std::to_string(a.dims[dim]) + ")");
+        index = index * static_cast<std::size_t>(a.dims[dim]) + static_cast<std::size_t>(k);
     }
-    const Value& e = a.elements[index];
+    if (lookahead().is(Punct::LBracket)) error(lookahead(), "too many indices for '" + spelling(name) + "'");
+    return index;
+}
+
+const Value& Interpreter::arrayElement(const Token& name, const ArrayValue& a) {
+    const Value& e = a.elements[parseArrayIndex(name, a)];
     if (std::holds_alternative<std::monostate>(e))
-        error(ident, "array element of '" + spelling(ident) + "' used before it was initialised");
+        error(name, "array element of '" + spelling(name) + "' used before it was initialised");
     return e;
 }
 
@@ -160,20 +169,7 @@ void Interpreter::assignArrayElement(const Token& nameTok, const std::shared_ptr
     auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
     if (!arr) error(nameTok, "'" + spelling(nameTok) + "' is not an array");
     ArrayValue& a = **arr;
-    std::size_t index = 0;
-    for (std::size_t dim = 0; dim < a.dims.size(); ++dim) {
-        Token lb = next();
-        if (!lb.is(Punct::LBracket)) unexpected(lb, "'[' for the next array index");
-        Token at = lookahead();
-        double i = parseFloat();
-        expect(Punct::RBracket, "after the array index");
-        long k = static_cast<long>(i);
-        if (k < 0 || k >= a.dims[dim])
-            error(at, "array index " + std::to_string(k) + " out of range for '" + spelling(nameTok) + "' (size " +
-                          std::to_string(a.dims[dim]) + ")");
-        index = index * a.dims[dim] + static_cast<std::size_t>(k);
-    }
-    if (lookahead().is(Punct::LBracket)) error(lookahead(), "too many indices for '" + spelling(nameTok) + "'");
+    std::size_t index = parseArrayIndex(nameTok, a);
     expect(Punct::Equal, "in the array element assignment");
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
@@ -407,22 +403,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
         }
         if (auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
             if (!lookahead().is(Punct::LBracket)) return std::make_shared<ArrayValue>(**arr); // arrays copy
-            const ArrayValue& a = **arr;
-            std::size_t index = 0;
-            for (std::size_t dim = 0; dim < a.dims.size(); ++dim) {
-                Token lb = next();
-                if (!lb.is(Punct::LBracket)) unexpected(lb, "'[' for the next array index");
-                Token at = lookahead();
-                long k = static_cast<long>(parseFloat());
-                expect(Punct::RBracket, "after the array index");
-                if (k < 0 || k >= a.dims[dim])
-                    error(at, "array index " + std::to_string(k) + " out of range for '" + spelling(t) + "' (size " +
-                                  std::to_string(a.dims[dim]) + ")");
-                index = index * a.dims[dim] + static_cast<std::size_t>(k);
-            }
-            const Value& e = a.elements[index];
-            if (std::holds_alternative<std::monostate>(e))
-                error(t, "array element of '" + spelling(t) + "' used before it was initialised");
+            const Value& e = arrayElement(t, **arr);
             if (auto* n = std::get_if<Numeric>(&e)) {
                 ExpressionParser p(*this);
                 p.pendingPrimary = *n;

@@ -309,24 +309,8 @@ Numeric ExpressionParser::identifierValue(const Token& t) {
     if (auto* n = std::get_if<Numeric>(&v)) return *n;
     if (auto* f = std::get_if<std::shared_ptr<const FunctionDef>>(&v)) return callUserFunction(t, **f);
     if (auto* a = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
-        const ArrayValue& arr = **a;
-        std::size_t index = 0;
-        for (std::size_t dim = 0; dim < arr.dims.size(); ++dim) {
-            Token lb = in_.next();
-            if (!lb.is(Punct::LBracket))
-                in_.unexpected(lb, ("'[' to index the array '" + in_.spelling(t) + "'").c_str());
-            Numeric i = expression();
-            in_.expect(Punct::RBracket, "after the array index");
-            if (!i.isFloat()) in_.error(lb, "array index must be a float");
-            long k = static_cast<long>(i.v[0]);
-            if (k < 0 || k >= arr.dims[dim])
-                in_.error(lb, "array index " + std::to_string(k) + " out of range for '" + in_.spelling(t) +
-                                  "' (size " + std::to_string(arr.dims[dim]) + ")");
-            index = index * arr.dims[dim] + static_cast<std::size_t>(k);
-        }
-        const Value& e = arr.elements[index];
-        if (std::holds_alternative<std::monostate>(e))
-            in_.error(t, "array element of '" + in_.spelling(t) + "' used before it was initialised");
+        auto keep = *a; // the element expression may redeclare the array
+        const Value& e = in_.arrayElement(t, *keep);
         if (auto* n = std::get_if<Numeric>(&e)) return *n;
         in_.error(t, "expected a number, but this element of '" + in_.spelling(t) + "' is " + typeName(e));
     }

@@ -47,6 +47,9 @@ public:
     std::shared_ptr<Symbol> lookup(std::uint32_t name) const;
     std::shared_ptr<Symbol> lookupChecked(const Token& ident);
     Value valueOf(const Token& ident); // the identifier's value; array elements indexed by [..]
+    // Reads "[i][j]..." for every dimension of the array named by `name`; returns the flat index.
+    std::size_t parseArrayIndex(const Token& name, const ArrayValue& a);
+    const Value& arrayElement(const Token& name, const ArrayValue& a); // an initialised element
     void declare(std::uint32_t name, Value value, bool local, const Token& at);
 
     // ---- expressions (Expressions.cpp, Builtins.cpp, Strings.cpp) ----
