@@ -70,7 +70,8 @@ Value Interpreter::valueOf(const Token& ident) {
     auto sym = lookupChecked(ident);
     auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
     if (!arr || !lookahead().is(Punct::LBracket)) return sym->value;
-    return arrayElement(ident, **arr);
+    auto keep = *arr; // an index expression could redeclare the array
+    return arrayElement(ident, *keep);
 }
 
 std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a) {
@@ -403,7 +404,8 @@ Value Interpreter::parseRValue(bool allowObjects) {
         }
         if (auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
             if (!lookahead().is(Punct::LBracket)) return std::make_shared<ArrayValue>(**arr); // arrays copy
-            const Value& e = arrayElement(t, **arr);
+            auto keep = *arr; // an index expression could redeclare the array
+            Value e = arrayElement(t, *keep);
             if (auto* n = std::get_if<Numeric>(&e)) {
                 ExpressionParser p(*this);
                 p.pendingPrimary = *n;
