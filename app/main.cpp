@@ -1,4 +1,4 @@
-// pencil: POV-Ray-compatible scene tools. Subcommands: parse (render, reference and compare follow).
+// pencil: POV-Ray-compatible scene tools. Subcommands: parse, reference (render and compare follow).
 #include "CommandLine.h"
 
 #include <iostream>
@@ -7,6 +7,7 @@
 
 namespace pencil::app {
 int parseCommand(std::vector<std::string> args);
+int referenceCommand(std::vector<std::string> args);
 }
 
 namespace {
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
     args.erase(args.begin());
     try {
         if (command == "parse") return pencil::app::parseCommand(args);
+        if (command == "reference") return pencil::app::referenceCommand(args);
         std::cerr << "pencil: unknown command '" << command << "'\n" << kUsage;
         return 2;
     } catch (const pencil::app::UsageError& e) {

@@ -16,8 +16,6 @@ Interpreter::Interpreter(const ParseOptions& options)
     defaultTexture_ = tex;
 }
 
-namespace {
-
 // "// -w320 -h240" in the first lines: the intended image size (POV-Ray distribution convention).
 void readHeaderSize(const std::string& text, Scene& scene) {
     static const std::regex width(R"([-+][wW](\d+))"), height(R"([-+][hH](\d+))");
@@ -36,8 +34,6 @@ void readHeaderSize(const std::string& text, Scene& scene) {
         if (scene.headerWidth && scene.headerHeight) return;
     }
 }
-
-} // namespace
 
 Scene Interpreter::run(std::uint32_t mainFile) {
     auto start = std::chrono::steady_clock::now();
@@ -73,6 +69,7 @@ Scene Interpreter::run(std::uint32_t mainFile) {
         }
         parseStatement(t);
     }
+    for (std::size_t i = 0; i < sources_.size(); ++i) scene_.filesRead.push_back(sources_.file(static_cast<std::uint32_t>(i)).path);
     scene_.settings.languageVersion = languageVersion_;
     scene_.settings.versionSet = versionSet_;
     if (!versionSet_)
@@ -100,6 +97,12 @@ Scene runParser(const ParseOptions& options, const std::function<std::uint32_t(s
     }
 }
 } // namespace
+
+std::pair<std::optional<int>, std::optional<int>> headerImageSize(const std::string& text) {
+    Scene s;
+    sdl::readHeaderSize(text, s);
+    return {s.headerWidth, s.headerHeight};
+}
 
 Scene parseScene(const std::string& path, const ParseOptions& options) {
     return runParser(options, [&](sdl::Interpreter& in) { return in.sources().load(path, path); });

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +24,9 @@ struct ParseOptions {
     double clock = 0.0;
     std::ostream* messages = nullptr; // #debug, warnings; stderr when null
 };
+
+// The intended image size from a scene's header comment ("// -w320 -h240"), if any.
+std::pair<std::optional<int>, std::optional<int>> headerImageSize(const std::string& sceneText);
 
 // Throws ParseError (with a complete located message) on bad input.
 Scene parseScene(const std::string& path, const ParseOptions& options = {});

@@ -97,7 +97,7 @@ struct SphereShape {
     double radius = 1.0;
 };
 struct PlaneShape {
-    Vec3 normal = Vec3::UnitY(); // as written (POV-Ray normalises it, scaling distance)
+    Vec3 normal = Vec3::UnitY(); // as written; the surface is normalize(normal) . x = distance
     double distance = 0.0;
 };
 struct BoxShape {
@@ -179,6 +179,7 @@ struct Scene {
     // The intended size from the scene's header comment ("// -w320 -h240"), if any.
     std::optional<int> headerWidth, headerHeight;
     std::string sourceFile;
+    std::vector<std::string> filesRead; // the scene and every file it included, as opened
     double parseSeconds = 0.0;
 };
 
