@@ -9,7 +9,7 @@
 namespace pencil::sdl {
 
 std::vector<Numeric> ExpressionParser::arguments(const Token& fn, std::size_t minCount, std::size_t maxCount) {
-    in_.expect(Punct::LParen, ("after '" + in_.spelling(fn) + "'").c_str());
+    in_.expect(Punct::LParen, "after", fn);
     std::vector<Numeric> args;
     // A one-argument function takes the full grammar; several arguments are each parsed at the
     // additive level, as POV-Ray does.
@@ -19,7 +19,7 @@ std::vector<Numeric> ExpressionParser::arguments(const Token& fn, std::size_t mi
             if (!in_.accept(Punct::Comma)) break;
         }
     }
-    Token rp = in_.expect(Punct::RParen, ("to close the arguments of '" + in_.spelling(fn) + "'").c_str());
+    Token rp = in_.expect(Punct::RParen, "to close the arguments of", fn);
     if (args.size() < minCount || args.size() > maxCount) {
         std::string want = minCount == maxCount ? std::to_string(minCount)
                                                 : std::to_string(minCount) + " to " +
@@ -331,7 +331,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     }
     case kw_dimensions:
     case kw_dimension_size: {
-        in_.expect(Punct::LParen, ("after '" + in_.spelling(fn) + "'").c_str());
+        in_.expect(Punct::LParen, "after", fn);
         Token name = in_.next();
         if (name.kind != TokenKind::Identifier) in_.unexpected(name, "an array identifier");
         auto sym = in_.lookupChecked(name);
@@ -346,7 +346,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
                                                                       : (*arr)->dims[static_cast<std::size_t>(d - 1)];
             (void)at;
         }
-        in_.expect(Punct::RParen, ("to close '" + in_.spelling(fn) + "'").c_str());
+        in_.expect(Punct::RParen, "to close", fn);
         return Numeric::scalar(r);
     }
     case kw_defined: {
@@ -358,10 +358,10 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     }
     case kw_min_extent:
     case kw_max_extent: {
-        in_.expect(Punct::LParen, ("after '" + in_.spelling(fn) + "'").c_str());
+        in_.expect(Punct::LParen, "after", fn);
         Token at = in_.lookahead();
         Value v = in_.parseRValue();
-        in_.expect(Punct::RParen, ("to close '" + in_.spelling(fn) + "'").c_str());
+        in_.expect(Punct::RParen, "to close", fn);
         auto* obj = std::get_if<std::shared_ptr<const ObjectNode>>(&v);
         if (!obj) in_.error(at, "'" + in_.spelling(fn) + "' needs an object");
         Bounds b = worldBounds(**obj);

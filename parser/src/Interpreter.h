@@ -28,6 +28,8 @@ public:
     bool accept(Punct p);          // consume p if it comes next
     bool acceptKeyword(Keyword k); // consume k if it comes next
     Token expect(Punct p, const char* context);
+    // expect(p, "after", kw): the message ("'{' after 'sphere'") is only built on failure.
+    Token expect(Punct p, const char* phrase, const Token& subject);
     Token expectKeyword(Keyword k, const char* context);
 
     // ---- diagnostics (Diagnostics.cpp) ----

@@ -82,7 +82,7 @@ void record(UnsupportedList& list, Interpreter& in, const Token& t, const std::s
 } // namespace
 
 std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
-    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, "after", kw);
     auto p = std::make_shared<PigmentItem>();
     p->value = defaultTexture_->value.pigment;
     bool first = true;
@@ -157,7 +157,7 @@ std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
 }
 
 std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
-    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, "after", kw);
     auto f = std::make_shared<FinishItem>();
     f->value = defaultTexture_->value.finish;
     Finish& fin = f->value;
@@ -249,7 +249,7 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
 }
 
 std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) {
-    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, "after", kw);
     auto in = std::make_shared<InteriorItem>();
     Interior& i = in->value;
     bool first = true;
@@ -286,7 +286,7 @@ std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) 
 }
 
 std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
-    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, "after", kw);
     auto tex = std::make_shared<TextureItem>(*defaultTexture_);
     bool first = true;
     for (;; first = false) {
@@ -329,7 +329,7 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
 }
 
 std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) {
-    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, "after", kw);
     auto m = std::make_shared<MaterialItem>();
     bool first = true;
     for (;; first = false) {

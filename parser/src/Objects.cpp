@@ -108,7 +108,7 @@ bool Interpreter::parseTransformModifier(const Token& t, Transform& out) {
 }
 
 std::shared_ptr<const Transform> Interpreter::parseTransformBlock(const Token& kw) {
-    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, "after", kw);
     Transform total;
     for (;;) {
         Token t = next();
@@ -134,7 +134,7 @@ std::shared_ptr<const Transform> Interpreter::parseTransformBlock(const Token& k
 
 std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
     NestingGuard guard(*this, kw);
-    Token lb = expect(Punct::LBrace, ("after '" + spelling(kw) + "'").c_str());
+    Token lb = expect(Punct::LBrace, "after", kw);
     std::shared_ptr<ObjectNode> node;
     auto comma = [&] { accept(Punct::Comma); }; // POV-Ray's commas between arguments are optional
 

@@ -57,8 +57,8 @@ bool Interpreter::isStringStart(const Token& t) {
 
 std::string Interpreter::parseString() {
     Token t = next();
-    auto open = [&] { expect(Punct::LParen, ("after '" + spelling(t) + "'").c_str()); };
-    auto close = [&] { expect(Punct::RParen, ("to close '" + spelling(t) + "'").c_str()); };
+    auto open = [&] { expect(Punct::LParen, "after", t); };
+    auto close = [&] { expect(Punct::RParen, "to close", t); };
     switch (t.kind) {
     case TokenKind::String: return sources_.file(t.file).strings[t.symbol];
     case TokenKind::Identifier: {

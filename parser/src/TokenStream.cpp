@@ -136,6 +136,16 @@ Token Interpreter::expect(Punct p, const char* context) {
     return t;
 }
 
+Token Interpreter::expect(Punct p, const char* phrase, const Token& subject) {
+    Token t = next();
+    if (!t.is(p)) {
+        std::string context = std::string(phrase) + " '" + spelling(subject) + "'";
+        std::string what = std::string("'") + punctSpelling(p) + "' " + context;
+        unexpected(t, what.c_str());
+    }
+    return t;
+}
+
 Token Interpreter::expectKeyword(Keyword k, const char* context) {
     Token t = next();
     if (!t.is(k)) {
