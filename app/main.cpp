@@ -8,6 +8,8 @@
 namespace pencil::app {
 int parseCommand(std::vector<std::string> args);
 int referenceCommand(std::vector<std::string> args);
+int renderCommand(std::vector<std::string> args);
+int compareCommand(std::vector<std::string> args);
 }
 
 namespace {
@@ -15,7 +17,14 @@ const char* kUsage =
     "usage: pencil COMMAND [options]\n"
     "commands:\n"
     "  parse SCENE [--json] [-I DIR] [-D NAME=VALUE] [--skip-unsupported] [--max-iterations N]\n"
-    "        read a POV-Ray 3.7 scene; print a summary, or the scene as JSON\n";
+    "        read a POV-Ray 3.7 scene; print a summary, or the scene as JSON\n"
+    "  render SCENE -o OUT.png|OUT.exr [-W W] [-H H] [--mode exact] [--threads N] [--bits 16] [--linear]\n"
+    "         [-I DIR] [-D NAME=VALUE] [--stats] [--stats-json FILE] [--quiet]\n"
+    "        render SCENE the way POV-Ray 3.7 does (one ray per pixel)\n"
+    "  reference SCENE -o REF.png [-W W] [-H H] [--bits 8|16] [--linear] [-I DIR] [-D NAME=VALUE]\n"
+    "        render SCENE with the real POV-Ray 3.7, deterministically (cached)\n"
+    "  compare OURS REF [--tolerance T] [--floor F] [--report FILE.json] [--heatmap FILE.png]\n"
+    "        compare an image with a reference in linear light; exit 0: every pixel within, 1: not, 2: bad input\n";
 }
 
 int main(int argc, char** argv) {
@@ -29,6 +38,8 @@ int main(int argc, char** argv) {
     try {
         if (command == "parse") return pencil::app::parseCommand(args);
         if (command == "reference") return pencil::app::referenceCommand(args);
+        if (command == "render") return pencil::app::renderCommand(args);
+        if (command == "compare") return pencil::app::compareCommand(args);
         std::cerr << "pencil: unknown command '" << command << "'\n" << kUsage;
         return 2;
     } catch (const pencil::app::UsageError& e) {

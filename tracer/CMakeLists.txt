@@ -1,3 +1,9 @@
-add_library(pencil_tracer src/Quadric.cpp)
+add_library(pencil_tracer
+  src/ExactTracer.cpp
+  src/Primitive.cpp
+  src/Quadric.cpp
+  src/Render.cpp
+  src/SceneGeometry.cpp
+)
 target_include_directories(pencil_tracer PUBLIC include PRIVATE src)
-target_link_libraries(pencil_tracer PUBLIC pencil_parser Eigen3::Eigen)
+target_link_libraries(pencil_tracer PUBLIC pencil_parser Eigen3::Eigen PRIVATE TBB::tbb)

@@ -276,7 +276,9 @@ void Interpreter::addTopLevelObject(const std::shared_ptr<ObjectNode>& node, con
     collectLights(*node);
     if (node->light && node->children.empty()) return; // object { Light }
     auto defaultTex = std::make_shared<const Texture>(defaultTexture_->value);
-    static const auto defaultInterior = std::make_shared<const Interior>();
+    // Each top-level object gets an interior of its own, as in POV-Ray: the refraction stack
+    // tells objects apart by their interiors.
+    auto defaultInterior = std::make_shared<const Interior>();
     scene_.objects.push_back(freeze(*node, defaultTex, defaultInterior));
 }
 

@@ -1,0 +1,147 @@
+// pencil render SCENE -o OUT [-W W] [-H H] [--mode exact] [--threads N] [-I DIR] [-D NAME=VALUE]
+//                     [--bits 8|16] [--linear] [--stats] [--stats-json FILE] [--quiet]
+// and POV-Ray's spellings: +W640 +H480 +Oout.png +Iscene.pov +Lpath +WTn Declare=N=V
+#include "CommandLine.h"
+
+#include "pencil/compare/ColourEncoding.h"
+#include "pencil/compare/ImageIO.h"
+#include "pencil/parser/Parser.h"
+#include "pencil/tracer/Render.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace pencil::app {
+
+namespace {
+
+int size(const std::string& s, const std::string& what) {
+    char* end = nullptr;
+    long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || *end || v <= 0 || v > 100000) throw UsageError{what + " needs a size from 1 to 100000, got '" + s + "'"};
+    return static_cast<int>(v);
+}
+
+std::string lower(std::string s) {
+    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+}
+
+void writeStatsJson(const std::string& path, const RenderStats& s, double parseSeconds, double writeSeconds, int w,
+                    int h) {
+    std::ofstream out(path);
+    if (!out) throw UsageError{"cannot write the statistics file '" + path + "'"};
+    out << "{\"rays\": {\"camera\": " << s.cameraRays << ", \"reflection\": " << s.reflectionRays
+        << ", \"refraction\": " << s.refractionRays << ", \"shadow\": " << s.shadowRays << "},\n"
+        << " \"intersection_tests\": " << s.intersectionTests << ",\n"
+        << " \"non_finite_pixels\": " << s.nonFinitePixels << ",\n"
+        << " \"width\": " << w << ", \"height\": " << h << ",\n"
+        << " \"seconds\": {\"parse\": " << parseSeconds << ", \"setup\": " << s.setupSeconds
+        << ", \"trace\": " << s.traceSeconds << ", \"write\": " << writeSeconds << "}}\n";
+}
+
+} // namespace
+
+int renderCommand(std::vector<std::string> args) {
+    using Clock = std::chrono::steady_clock;
+    ParseOptions parse;
+    takeParseOptions(args, parse);
+    RenderOptions render;
+    std::string output, scenePath, statsJson;
+    int width = 0, height = 0, bits = 8;
+    if (auto v = takeValue(args, "-o")) output = *v;
+    if (auto v = takeValue(args, "-W")) width = size(*v, "-W");
+    if (auto v = takeValue(args, "-H")) height = size(*v, "-H");
+    if (auto v = takeValue(args, "--threads")) render.threads = size(*v, "--threads");
+    if (auto v = takeValue(args, "--bits")) bits = size(*v, "--bits");
+    if (auto v = takeValue(args, "--stats-json")) statsJson = *v;
+    if (auto v = takeValue(args, "--mode")) {
+        if (*v != "exact") throw UsageError{"unknown --mode '" + *v + "' (available: exact)"};
+    }
+    bool linear = takeFlag(args, "--linear");
+    bool printStats = takeFlag(args, "--stats");
+    bool quiet = takeFlag(args, "--quiet");
+    for (const auto& a : args) {
+        if (a.rfind("+O", 0) == 0 && a.size() > 2) output = a.substr(2);
+        else if (a.rfind("+I", 0) == 0 && a.size() > 2) scenePath = a.substr(2);
+        else if (a.rfind("+W", 0) == 0 && a.size() > 2 && a[2] != 'T') width = size(a.substr(2), "+W");
+        else if (a.rfind("+WT", 0) == 0 && a.size() > 3) render.threads = size(a.substr(3), "+WT");
+        else if (a.rfind("+H", 0) == 0 && a.size() > 2) height = size(a.substr(2), "+H");
+        else if (!a.empty() && a[0] != '-' && a[0] != '+' && scenePath.empty()) scenePath = a;
+        else throw UsageError{"unexpected argument '" + a + "'"};
+    }
+    if (scenePath.empty() || output.empty())
+        throw UsageError{"usage: pencil render SCENE -o OUT.png|OUT.exr [-W W] [-H H] [--mode exact] [--threads N] "
+                         "[-I DIR] [-D NAME=VALUE] [--bits 8|16] [--linear] [--stats] [--stats-json FILE] [--quiet]"};
+    if (bits != 8 && bits != 16) throw UsageError{"--bits must be 8 or 16"};
+    std::string ext = lower(std::filesystem::path(output).extension().string());
+    if (ext != ".png" && ext != ".exr")
+        throw UsageError{"cannot tell the image format of '" + output + "': use a .png or .exr name"};
+    std::filesystem::path dir = std::filesystem::absolute(output).parent_path();
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) throw UsageError{"the output folder '" + dir.string() + "' does not exist"};
+    if (::access(dir.c_str(), W_OK) != 0) throw UsageError{"the output folder '" + dir.string() + "' is not writable"};
+
+    auto t0 = Clock::now();
+    std::ostringstream sink;
+    if (quiet) parse.messages = &sink;
+    // image_width / image_height must be known while parsing: take the header size first.
+    std::ifstream in(scenePath);
+    if (!in) throw UsageError{"cannot read the scene '" + scenePath + "'"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto [hw, hh] = headerImageSize(text.str());
+    render.width = width ? width : hw.value_or(320);
+    render.height = height ? height : hh.value_or(240);
+    double bytes = static_cast<double>(render.width) * render.height * 3 * sizeof(float) * 2;
+    if (bytes > 16e9)
+        throw UsageError{"an image of " + std::to_string(render.width) + "x" + std::to_string(render.height) + " needs " +
+                         std::to_string(static_cast<long long>(bytes / 1e9)) + " GB of memory; refusing"};
+    parse.imageWidth = render.width;
+    parse.imageHeight = render.height;
+    Scene scene = parseScene(scenePath, parse);
+    auto t1 = Clock::now();
+
+    render.progress = !quiet;
+    RenderStats stats;
+    Framebuffer fb = renderExact(scene, render, &stats);
+
+    auto t2 = Clock::now();
+    LinearImage image;
+    image.width = fb.width;
+    image.height = fb.height;
+    image.rgb = std::move(fb.rgb);
+    if (fb.noGamma) {
+        // Legacy scenes without assumed_gamma: POV-Ray writes the values unencoded; undo the
+        // writer's sRGB step so that the file holds them as computed.
+        if (!linear)
+            for (float& v : image.rgb) v = srgbDecode(std::clamp(v, 0.0f, 1.0f));
+    }
+    if (ext == ".exr") {
+        image.error = std::move(fb.error);
+        writeExr(output, image);
+    } else {
+        writePng(output, image, bits, linear);
+    }
+    auto t3 = Clock::now();
+    double parseS = std::chrono::duration<double>(t1 - t0).count(), writeS = std::chrono::duration<double>(t3 - t2).count();
+    if (stats.nonFinitePixels && !quiet)
+        std::cerr << "pencil render: " << stats.nonFinitePixels << " channel values were NaN or infinite (written as 0)\n";
+    if (printStats) {
+        std::fprintf(stderr,
+                     "rays        camera %llu  reflection %llu  refraction %llu  shadow %llu\n"
+                     "tests       %llu intersection tests\n"
+                     "time        parse %.3f s  setup %.3f s  trace %.3f s  write %.3f s\n",
+                     static_cast<unsigned long long>(stats.cameraRays), static_cast<unsigned long long>(stats.reflectionRays),
+                     static_cast<unsigned long long>(stats.refractionRays), static_cast<unsigned long long>(stats.shadowRays),
+                     static_cast<unsigned long long>(stats.intersectionTests), parseS, stats.setupSeconds,
+                     stats.traceSeconds, writeS);
+    }
+    if (!statsJson.empty()) writeStatsJson(statsJson, stats, parseS, writeS, fb.width, fb.height);
+    return 0;
+}
+
+} // namespace pencil::app

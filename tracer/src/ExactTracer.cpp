@@ -1,0 +1,281 @@
+// POV-Ray 3.7's lighting model for one texture layer (trace.cpp: TraceRay,
+// ComputeLightedTexture, ComputeOneDiffuseLight, TracePointLightShadowRay, ComputeReflection,
+// ComputeRefraction), re-derived; see the project's POV-Ray model notes for each formula.
+#include "ExactTracer.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pencil::exact {
+
+namespace {
+
+double max3(const Rgb& c) { return std::max({c[0], c[1], c[2]}); }
+double grey(const Rgb& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
+
+// The empirical Fresnel-like term POV-Ray uses for "metallic" (x: angle / 90 degrees).
+double metallicF(double cosine) {
+    double x = std::abs(std::acos(std::clamp(cosine, -1.0, 1.0))) / (M_PI / 2);
+    double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    return std::clamp(f, 0.0, 1.0);
+}
+
+double cubicSpline(double low, double high, double pos) {
+    if (pos < low) return 0.0;
+    if (pos >= high) return 1.0;
+    pos = (pos - low) / (high - low);
+    return (3 - 2 * pos) * pos * pos;
+}
+
+} // namespace
+
+Colour pigmentAt(const Pigment& pigment, const Vec3& point) {
+    if (pigment.kind == Pigment::Kind::Solid) return pigment.colour;
+    Vec3 p = pigment.transform.inverse.block<3, 3>(0, 0) * point + pigment.transform.inverse.block<3, 1>(0, 3);
+    long sum = static_cast<long>(std::floor(p.x() + kEpsilon)) + static_cast<long>(std::floor(p.y() + kEpsilon)) +
+               static_cast<long>(std::floor(p.z() + kEpsilon));
+    return pigment.checker[(sum & 1) ? 1 : 0];
+}
+
+ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry) : scene_(scene), geometry_(geometry) {
+    // Without #version POV-Ray 3.7 behaves as 3.62 (EffectiveLanguageVersion).
+    effectiveVersion_ = scene.settings.versionSet ? scene.settings.languageVersion : 3.62;
+    const Colour& bg = scene.settings.background;
+    // No alpha channel is written, so the background's transmit is pre-multiplied.
+    background_ = bg.rgb() * (1.0 - bg.transmit);
+}
+
+Rgb ExactTracer::trace(const Ray& ray, double weight, int level, const InteriorStack& interiors, bool continued,
+                       RayCounters& counters, std::vector<Hit>& scratch) const {
+    if (level >= scene_.settings.maxTraceLevel || weight < scene_.settings.adcBailout) return Rgb::Zero();
+    Hit hit;
+    if (!geometry_.nearest(ray, kBoundHuge, false, hit, scratch, counters)) return background_;
+    return shade(hit, ray, weight, continued ? level : level + 1, interiors, counters, scratch);
+}
+
+Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
+                       RayCounters& counters, std::vector<Hit>& scratch) const {
+    const Primitive& prim = *hit.primitive;
+    Vec3 normal = prim.normalAt(hit);
+    if (prim.inverted) normal = -normal;
+    if (normal.dot(ray.direction) > 0.0) normal = -normal; // face the ray
+    if (!prim.texture) return Rgb::Zero();
+    const Finish& finish = prim.texture->finish;
+    const Colour C = pigmentAt(prim.texture->pigment, hit.point);
+    const Rgb rgb = C.rgb();
+    const double adc = scene_.settings.adcBailout;
+
+    // Reflectivity (ComputeReflectivity) and the reflection ray's weight.
+    double reflWeight = weight;
+    Rgb reflec = Rgb::Zero();
+    double cosIncidence = -ray.direction.dot(normal);
+    if (finish.fresnel) {
+        // Relative ior for reflection: inverted with respect to refraction (ComputeRelativeIOR).
+        double ior = 1.0;
+        const Interior* in = prim.interior;
+        if (in) {
+            if (interiors.empty()) ior = in->ior;
+            else if (interiors.contains(in)) ior = interiors.size == 1 ? 1.0 / in->ior : interiors.back()->ior / in->ior;
+            else ior = in->ior / interiors.back()->ior;
+        }
+        double sqx = ior * ior + cosIncidence * cosIncidence - 1.0;
+        if (sqx > 0.0) {
+            double g = std::sqrt(sqx), c = cosIncidence;
+            double f = 0.5 * ((g - c) * (g - c)) / ((g + c) * (g + c));
+            f *= 1.0 + ((c * (g + c) - 1.0) * (c * (g + c) - 1.0)) / ((c * (g - c) + 1.0) * (c * (g - c) + 1.0));
+            f = std::clamp(f, 0.0, 1.0);
+            reflec = f * finish.reflectionMax + (1.0 - f) * finish.reflectionMin;
+        } else {
+            reflec = finish.reflectionMax;
+        }
+        reflWeight *= max3(reflec);
+    } else {
+        reflWeight *= std::max(max3(finish.reflectionMax), max3(finish.reflectionMin));
+        double frac = std::abs(finish.reflectionFalloff - 1.0) > kEpsilon ? std::pow(1.0 - cosIncidence, finish.reflectionFalloff)
+                                                                          : 1.0 - cosIncidence;
+        if (std::abs(frac) < kEpsilon) reflec = finish.reflectionMin;
+        else if (std::abs(frac - 1.0) < kEpsilon) reflec = finish.reflectionMax;
+        else reflec = frac * finish.reflectionMax + (1.0 - frac) * finish.reflectionMin;
+    }
+    if (finish.reflectionMetallic != 0.0) {
+        double F = metallicF(cosIncidence);
+        reflec *= 1.0 + finish.reflectionMetallic * (1.0 - F) * (rgb - 1.0);
+    }
+
+    // The layer's own brightness is reduced when it is transparent.
+    double att = effectiveVersion_ < 3.7 ? 1.0 - (C.filter * max3(rgb) + C.transmit) : 1.0 - C.filter - C.transmit;
+
+    Rgb result = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
+    if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)
+        for (const LightSource& light : scene_.lights)
+            result += lightContribution(light, hit.point, normal, ray, C, finish, att, counters, scratch);
+
+    Rgb filCol(C.red * C.filter + C.transmit, C.green * C.filter + C.transmit, C.blue * C.filter + C.transmit);
+    if (finish.conserveEnergy)
+        filCol *= Rgb((1.0 - reflec[0]), (1.0 - reflec[1]), (1.0 - reflec[2])).min(1.0);
+    double trans = std::min(1.0, std::abs(grey(filCol)));
+
+    bool tir = false;
+    if (prim.interior && trans > adc) {
+        double w1 = filCol.abs().maxCoeff();
+        Rgb rfrCol = Rgb::Zero();
+        tir = refract(hit.point, ray, normal, prim.interior, weight * w1, level, interiors, rfrCol, counters, scratch);
+        Rgb attCol = Rgb::Ones();
+        const Interior* in = prim.interior;
+        if (interiors.contains(in) && std::abs(in->fadeDistance) > kEpsilon) {
+            if (in->fadePower >= 1000) {
+                double depth = hit.depth / in->fadeDistance;
+                attCol *= (-(1.0 - in->fadeColour) * depth).exp();
+            } else {
+                double k = 1.0 + std::pow(hit.depth / in->fadeDistance, in->fadePower);
+                attCol *= in->fadeColour + (1.0 - in->fadeColour) / k;
+            }
+        }
+        result += tir ? Rgb(attCol * rfrCol) : Rgb(attCol * rfrCol * filCol);
+    }
+
+    // Under total internal reflection the reflection was already traced by refract().
+    if (!tir && (reflec != 0.0).any()) {
+        Rgb rflCol = reflect(hit.point, ray, normal, reflWeight, level, interiors, counters, scratch);
+        if (finish.reflectionExponent != 1.0) rflCol = rflCol.pow(finish.reflectionExponent);
+        result += reflec * rflCol;
+    }
+    return result;
+}
+
+Rgb ExactTracer::lightContribution(const LightSource& light, const Vec3& point, const Vec3& normal, const Ray& eye,
+                                   const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
+                                   std::vector<Hit>& scratch) const {
+    Vec3 toLight = light.position - point;
+    double distance = toLight.norm();
+    toLight /= distance;
+    Vec3 spotDir = (light.pointAt - light.position).normalized();
+    if (light.parallel) {
+        distance *= -spotDir.dot(toLight);
+        toLight = -spotDir;
+    }
+    // Attenuate_Light: spotlight cone and distance fade.
+    double a = 1.0;
+    if (light.spotlight) {
+        double cosTheta = -toLight.dot(spotDir);
+        if (cosTheta <= 0.0) return Rgb::Zero();
+        a = std::pow(cosTheta, light.tightness);
+        double cosRadius = std::cos(light.radius * M_PI / 180.0), cosFalloff = std::cos(light.falloff * M_PI / 180.0);
+        if (cosRadius > 0.0 && cosTheta < cosRadius) a *= cubicSpline(cosFalloff, cosRadius, cosTheta);
+    }
+    if (a > 0.0 && light.fadePower > 0.0 && std::abs(light.fadeDistance) > kEpsilon)
+        a *= 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
+    Rgb lightColour = light.colour * a;
+    if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
+    if (normal.dot(toLight) < kEpsilon) return Rgb::Zero(); // the light is behind the surface
+
+    if (!light.shadowless && !shadow(point, toLight, distance, lightColour, counters, scratch)) return Rgb::Zero();
+    if (!((lightColour.abs() > kEpsilon).any())) return Rgb::Zero();
+
+    const Rgb rgb = pigment.rgb();
+    Rgb out = Rgb::Zero();
+    if (finish.diffuse > 0.0) {
+        double c = normal.dot(toLight);
+        double intensity = finish.brilliance != 1.0 ? std::pow(std::abs(c), finish.brilliance) : std::abs(c);
+        out += intensity * finish.diffuse * att * rgb * lightColour;
+    }
+    if (light.shadowless) return out; // fill lights give no highlights
+    auto metallicColour = [&]() {
+        if (finish.metallic <= 0.0) return lightColour;
+        double F = metallicF(normal.dot(toLight));
+        return Rgb(lightColour * (1.0 + finish.metallic * (1.0 - F) * (rgb - 1.0)));
+    };
+    if (finish.phong > 0.0) {
+        Vec3 r = eye.direction - 2.0 * eye.direction.dot(normal) * normal;
+        double c = r.dot(toLight);
+        if (c > 0.0) {
+            double intensity = (finish.phongSize < 60 || c > 0.0008) ? finish.phong * std::pow(c, finish.phongSize) : 0.0;
+            out += intensity * metallicColour();
+        }
+    }
+    if (finish.specular > 0.0) {
+        Vec3 h = 0.5 * (-eye.direction + toLight);
+        double hl = h.norm();
+        if (hl > 0.0) {
+            double c = h.dot(normal) / hl;
+            if (c > 0.0) out += finish.specular * std::pow(c, 1.0 / finish.roughness) * metallicColour();
+        }
+    }
+    return out;
+}
+
+bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance, Rgb& colour, RayCounters& counters,
+                         std::vector<Hit>& scratch) const {
+    // TracePointLightShadowRay without the per-thread blocker cache (which makes POV-Ray's
+    // terminator pixels depend on the pixel order): from the point itself, no offset.
+    Ray ray{point, toLight};
+    double remaining = distance;
+    for (int guard = 0; guard < 1000; ++guard) {
+        ++counters.shadow;
+        Hit hit;
+        if (!geometry_.nearest(ray, remaining, true, hit, scratch, counters)) return true;
+        if (!(hit.depth < remaining - kSmallTolerance && hit.depth > kSmallTolerance)) return true;
+        const Primitive& p = *hit.primitive;
+        if (p.opaque || !p.texture) {
+            colour = Rgb::Zero();
+            return false;
+        }
+        Colour c = pigmentAt(p.texture->pigment, hit.point);
+        if (std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout) {
+            colour = Rgb::Zero();
+            return false;
+        }
+        colour *= Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
+        if ((colour.abs() < kEpsilon).all()) return false;
+        remaining -= hit.depth;
+        ray.origin = hit.point;
+    }
+    return true;
+}
+
+Rgb ExactTracer::reflect(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
+                         const InteriorStack& interiors, RayCounters& counters, std::vector<Hit>& scratch) const {
+    ++counters.reflection;
+    Ray r{point, (ray.direction - 2.0 * ray.direction.dot(normal) * normal).normalized()};
+    return trace(r, weight, level, interiors, false, counters, scratch);
+}
+
+bool ExactTracer::refract(const Vec3& point, const Ray& ray, const Vec3& normal, const Interior* interior,
+                          double weight, int level, const InteriorStack& interiors, Rgb& colour, RayCounters& counters,
+                          std::vector<Hit>& scratch) const {
+    // The interior stack decides the relative ior: nested objects count as outside their
+    // containers, overlaps belong to the object met last (ComputeRefraction).
+    InteriorStack next = interiors;
+    double ior;
+    if (next.empty()) {
+        next.push(interior);
+        ior = 1.0 / interior->ior;
+    } else if (interior == next.back()) {
+        next.remove(interior);
+        ior = next.empty() ? interior->ior : interior->ior / next.back()->ior;
+    } else if (next.remove(interior)) {
+        ior = 1.0;
+    } else {
+        ior = next.back()->ior / interior->ior;
+        next.push(interior);
+    }
+    if (std::abs(ior - 1.0) < kEpsilon) {
+        // Same medium on both sides: the ray continues, and its trace level is not increased.
+        Ray r{point, ray.direction};
+        colour = trace(r, weight, level, next, true, counters, scratch);
+        return false;
+    }
+    double n = -ray.direction.dot(normal); // normal faces the ray, so n >= 0
+    double t = 1.0 + ior * ior * (n * n - 1.0);
+    if (t < 0.0) {
+        colour += reflect(point, ray, normal, weight, level, interiors, counters, scratch);
+        return true;
+    }
+    t = ior * n - std::sqrt(t);
+    ++counters.refraction;
+    Ray r{point, ior * ray.direction + t * normal};
+    colour = trace(r, weight, level, next, false, counters, scratch);
+    return false;
+}
+
+} // namespace pencil::exact

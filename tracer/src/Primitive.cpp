@@ -1,0 +1,323 @@
+// Intersections, inside tests and normals, following POV-Ray 3.7's shape code (spheres.cpp,
+// planes.cpp, boxes.cpp, cones.cpp, quadrics.cpp, csg.cpp) so that grazing hits agree.
+#include "Primitive.h"
+
+#include <cmath>
+
+namespace pencil::exact {
+
+bool Aabb::hit(const Vec3& origin, const Vec3& invDir, double tMax) const {
+    double t0 = 0.0, t1 = tMax;
+    for (int i = 0; i < 3; ++i) {
+        double a = (min[i] - origin[i]) * invDir[i];
+        double b = (max[i] - origin[i]) * invDir[i];
+        if (a > b) std::swap(a, b);
+        // NaN (0 * inf on a slab edge) must not reject: compare so that NaN keeps the interval.
+        if (a > t0) t0 = a;
+        if (b < t1) t1 = b;
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
+namespace {
+
+Vec3 objectPoint(const Transform& t, const Vec3& p) { return t.inverse.block<3, 3>(0, 0) * p + t.inverse.block<3, 1>(0, 3); }
+Vec3 objectVector(const Transform& t, const Vec3& v) { return t.inverse.block<3, 3>(0, 0) * v; }
+// Normals transform by the inverse transpose.
+Vec3 worldNormal(const Transform& t, const Vec3& n) { return (t.inverse.block<3, 3>(0, 0).transpose() * n).normalized(); }
+
+bool insideClips(const Primitive& p, const Vec3& point) {
+    for (const Primitive* c : p.clips)
+        if (!c->inside(point)) return false;
+    return true;
+}
+
+// Spheres: geometric form with POV-Ray's tolerances (Sphere::Intersect).
+bool sphereRoots(const Vec3& origin, const Vec3& dir, const Vec3& centre, double r2, double& t1, double& t2) {
+    Vec3 oc = centre - origin;
+    double ocSquared = oc.dot(oc);
+    double tClosest = oc.dot(dir);
+    if (ocSquared >= r2 && tClosest < kEpsilon) return false;
+    double halfChord2 = r2 - ocSquared + tClosest * tClosest;
+    if (halfChord2 <= kEpsilon) return false;
+    double h = std::sqrt(halfChord2);
+    t1 = tClosest - h;
+    t2 = tClosest + h;
+    return true;
+}
+
+void push(const Primitive& p, std::vector<Hit>& out, double depth, const Vec3& point, int part) {
+    if (p.clips.empty() || insideClips(p, point)) out.push_back(Hit{depth, point, &p, part});
+}
+
+enum BoxSide { kX0 = 1, kX1, kY0, kY1, kZ0, kZ1 };
+enum ConePart { kSide = 1, kBase, kCap };
+
+void intersectBox(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
+    Vec3 P = ray.origin, D = ray.direction;
+    if (p.transformed) {
+        P = objectPoint(p.transform, P);
+        D = objectVector(p.transform, D);
+    }
+    // Slab test in object space with an unnormalised direction, so depths stay world depths.
+    double tmin = 0.0, tmax = kBoundHuge;
+    int smin = 0, smax = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        double lo = p.corner1[axis], hi = p.corner2[axis];
+        int sideLo = 1 + 2 * axis, sideHi = 2 + 2 * axis;
+        if (D[axis] < -kEpsilon) {
+            double t = (lo - P[axis]) / D[axis];
+            if (t < tmin) return;
+            if (t <= tmax) smax = sideLo, tmax = t;
+            t = (hi - P[axis]) / D[axis];
+            if (t >= tmin) {
+                if (t > tmax) return;
+                smin = sideHi, tmin = t;
+            }
+        } else if (D[axis] > kEpsilon) {
+            double t = (hi - P[axis]) / D[axis];
+            if (t < tmin) return;
+            if (t <= tmax) smax = sideHi, tmax = t;
+            t = (lo - P[axis]) / D[axis];
+            if (t >= tmin) {
+                if (t > tmax) return;
+                smin = sideLo, tmin = t;
+            }
+        } else if (P[axis] < lo || P[axis] > hi) {
+            return;
+        }
+    }
+    if (tmax < kDepthTolerance) return;
+    auto world = [&](double t) { return Vec3(ray.origin + t * ray.direction); };
+    if (tmin > kDepthTolerance) push(p, out, tmin, world(tmin), smin);
+    if (tmax < kBoundHuge) push(p, out, tmax, world(tmax), smax);
+}
+
+void intersectCone(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
+    // Canonical space: cylinder x^2 + y^2 = 1, 0 <= z <= 1; cone x^2 + y^2 = z^2, dist <= z <= 1.
+    Vec3 P = objectPoint(p.transform, ray.origin);
+    Vec3 D = objectVector(p.transform, ray.direction);
+    double len = D.norm();
+    D /= len;
+    auto emit = [&](double t, int part) {
+        push(p, out, t / len, ray.origin + (t / len) * ray.direction, part);
+    };
+    const bool cyl = p.kind == PrimitiveKind::Cylinder;
+    const double zlo = cyl ? 0.0 : p.coneDist;
+    if (cyl) {
+        double a = D.x() * D.x() + D.y() * D.y();
+        if (a > kEpsilon) {
+            double b = P.x() * D.x() + P.y() * D.y();
+            double c = P.x() * P.x() + P.y() * P.y() - 1.0;
+            double d = b * b - a * c;
+            if (d >= 0.0) {
+                d = std::sqrt(d);
+                double t1 = (-b + d) / a, t2 = (-b - d) / a;
+                double z = P.z() + t1 * D.z();
+                if (t1 > kConeTolerance && t1 < kMaxDistance && z >= 0.0 && z <= 1.0) emit(t1, kSide);
+                z = P.z() + t2 * D.z();
+                if (t2 > kConeTolerance && t2 < kMaxDistance && z >= 0.0 && z <= 1.0) emit(t2, kSide);
+            }
+        }
+    } else {
+        double a = D.x() * D.x() + D.y() * D.y() - D.z() * D.z();
+        double b = D.x() * P.x() + D.y() * P.y() - D.z() * P.z();
+        double c = P.x() * P.x() + P.y() * P.y() - P.z() * P.z();
+        if (std::abs(a) < kEpsilon) {
+            if (std::abs(b) > kEpsilon) {
+                double t1 = -0.5 * c / b;
+                double z = P.z() + t1 * D.z();
+                if (t1 > kConeTolerance && t1 < kMaxDistance && z >= zlo && z <= 1.0) emit(t1, kSide);
+            }
+        } else {
+            double d = b * b - a * c;
+            if (d >= 0.0) {
+                d = std::sqrt(d);
+                double t1 = (-b - d) / a, t2 = (-b + d) / a;
+                double z = P.z() + t1 * D.z();
+                if (t1 > kConeTolerance && t1 < kMaxDistance && z >= zlo && z <= 1.0) emit(t1, kSide);
+                z = P.z() + t2 * D.z();
+                if (t2 > kConeTolerance && t2 < kMaxDistance && z >= zlo && z <= 1.0) emit(t2, kSide);
+            }
+        }
+    }
+    if (p.closed && std::abs(D.z()) > kEpsilon) {
+        double d = (1.0 - P.z()) / D.z();
+        double a = P.x() + d * D.x(), b = P.y() + d * D.y();
+        if (a * a + b * b <= 1.0 && d > kConeTolerance && d < kMaxDistance) emit(d, kCap);
+        d = (zlo - P.z()) / D.z();
+        a = P.x() + d * D.x(), b = P.y() + d * D.y();
+        if (a * a + b * b <= (cyl ? 1.0 : zlo * zlo) && d > kConeTolerance && d < kMaxDistance) emit(d, kBase);
+    }
+}
+
+} // namespace
+
+void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& tests) const {
+    ++tests;
+    switch (kind) {
+    case PrimitiveKind::Sphere: {
+        double t1, t2;
+        if (!sphereRoots(ray.origin, ray.direction, centre, radius * radius, t1, t2)) return;
+        if (t1 > kDepthTolerance && t1 < kMaxDistance) push(*this, out, t1, ray.origin + t1 * ray.direction, 0);
+        if (t2 > kDepthTolerance && t2 < kMaxDistance) push(*this, out, t2, ray.origin + t2 * ray.direction, 0);
+        return;
+    }
+    case PrimitiveKind::Ellipsoid: {
+        // Object space with a normalised direction; depths divided by the direction's length.
+        Vec3 o = objectPoint(transform, ray.origin);
+        Vec3 d = objectVector(transform, ray.direction);
+        double len = d.norm();
+        d /= len;
+        double t1, t2;
+        if (!sphereRoots(o, d, centre, radius * radius, t1, t2)) return;
+        if (t1 > kDepthTolerance && t1 < kMaxDistance) push(*this, out, t1 / len, ray.origin + (t1 / len) * ray.direction, 0);
+        if (t2 > kDepthTolerance && t2 < kMaxDistance) push(*this, out, t2 / len, ray.origin + (t2 / len) * ray.direction, 0);
+        return;
+    }
+    case PrimitiveKind::Plane: {
+        double nd = normal.dot(ray.direction);
+        if (std::abs(nd) < kEpsilon) return;
+        double t = -(normal.dot(ray.origin) + planeD) / nd;
+        if (t >= kDepthTolerance && t <= kMaxDistance) push(*this, out, t, ray.origin + t * ray.direction, 0);
+        return;
+    }
+    case PrimitiveKind::Box: intersectBox(*this, ray, out); return;
+    case PrimitiveKind::Cone:
+    case PrimitiveKind::Cylinder: intersectCone(*this, ray, out); return;
+    case PrimitiveKind::Quadric: {
+        // Quadrics::Intersect: a = d^T A d, b = d^T (A o + b), c = F(o), half-b form.
+        const Vec3& o = ray.origin;
+        const Vec3& d = ray.direction;
+        Vec3 Ad = quadric.A * d;
+        double a = d.dot(Ad);
+        double b = o.dot(Ad) + quadric.b.dot(d);
+        double c = quadric.value(o);
+        if (a == 0.0) {
+            if (b == 0.0) return;
+            double t = -0.5 * c / b;
+            if (t > kDepthTolerance && t < kMaxDistance) push(*this, out, t, o + t * d, 0);
+            return;
+        }
+        double disc = b * b - a * c;
+        if (disc <= 0.0) return;
+        disc = std::sqrt(disc);
+        double t1 = (-b + disc) / a, t2 = (-b - disc) / a;
+        if (t1 > kDepthTolerance && t1 < kMaxDistance) push(*this, out, t1, o + t1 * d, 0);
+        if (t2 > kDepthTolerance && t2 < kMaxDistance) push(*this, out, t2, o + t2 * d, 0);
+        return;
+    }
+    case PrimitiveKind::Union: {
+        std::size_t first = out.size();
+        for (const Primitive* c : children) c->intersect(ray, out, tests);
+        if (!clips.empty()) {
+            std::size_t w = first;
+            for (std::size_t i = first; i < out.size(); ++i)
+                if (insideClips(*this, out[i].point)) out[w++] = out[i];
+            out.resize(w);
+        }
+        return;
+    }
+    case PrimitiveKind::Merge:
+    case PrimitiveKind::Intersection: {
+        // Keep a child's hit if it lies inside every other child (intersection) or outside all
+        // of them (merge: inner surfaces vanish).
+        std::size_t first = out.size();
+        for (const Primitive* c : children) {
+            std::size_t begin = out.size();
+            c->intersect(ray, out, tests);
+            std::size_t w = begin;
+            for (std::size_t i = begin; i < out.size(); ++i) {
+                bool keep = true;
+                for (const Primitive* other : children) {
+                    if (other == c) continue;
+                    bool in = other->inside(out[i].point);
+                    if (kind == PrimitiveKind::Intersection ? !in : in) {
+                        keep = false;
+                        break;
+                    }
+                }
+                if (keep && !clips.empty()) keep = insideClips(*this, out[i].point);
+                if (keep) out[w++] = out[i];
+            }
+            out.resize(w);
+        }
+        (void)first;
+        return;
+    }
+    }
+}
+
+bool Primitive::inside(const Vec3& point) const {
+    bool in = false;
+    switch (kind) {
+    case PrimitiveKind::Sphere: in = (point - centre).squaredNorm() < radius * radius; break;
+    case PrimitiveKind::Ellipsoid: in = (objectPoint(transform, point) - centre).squaredNorm() < radius * radius; break;
+    case PrimitiveKind::Plane: in = normal.dot(point) + planeD < kEpsilon; break;
+    case PrimitiveKind::Box: {
+        Vec3 q = transformed ? objectPoint(transform, point) : point;
+        in = !(q.x() < corner1.x() || q.x() > corner2.x() || q.y() < corner1.y() || q.y() > corner2.y() ||
+               q.z() < corner1.z() || q.z() > corner2.z());
+        break;
+    }
+    case PrimitiveKind::Cylinder:
+    case PrimitiveKind::Cone: {
+        Vec3 q = objectPoint(transform, point);
+        double offset = closed ? -kEpsilon : kEpsilon;
+        double w2 = q.x() * q.x() + q.y() * q.y();
+        if (kind == PrimitiveKind::Cylinder)
+            in = !(w2 > 1.0 + offset || q.z() < 0.0 - offset || q.z() > 1.0 + offset);
+        else
+            in = !(w2 > q.z() * q.z() + offset || q.z() < coneDist - offset || q.z() > 1.0 + offset);
+        break;
+    }
+    case PrimitiveKind::Quadric: in = quadric.value(point) < kEpsilon; break;
+    case PrimitiveKind::Union:
+    case PrimitiveKind::Merge:
+        for (const Primitive* c : children)
+            if (c->inside(point)) {
+                in = true;
+                break;
+            }
+        break;
+    case PrimitiveKind::Intersection:
+        in = true;
+        for (const Primitive* c : children)
+            if (!c->inside(point)) {
+                in = false;
+                break;
+            }
+        break;
+    }
+    // Children of CSG carry their own inversion; a primitive's flag flips its inside.
+    bool csg = kind == PrimitiveKind::Union || kind == PrimitiveKind::Merge || kind == PrimitiveKind::Intersection;
+    if (!csg && inverted) in = !in;
+    if (in && !clips.empty()) in = insideClips(*this, point);
+    return in;
+}
+
+Vec3 Primitive::normalAt(const Hit& hit) const {
+    switch (kind) {
+    case PrimitiveKind::Sphere: return (hit.point - centre) / radius;
+    case PrimitiveKind::Ellipsoid: return worldNormal(transform, objectPoint(transform, hit.point) - centre);
+    case PrimitiveKind::Plane: return normal;
+    case PrimitiveKind::Box: {
+        Vec3 n = Vec3::Zero();
+        int axis = (hit.part - 1) / 2;
+        n[axis] = (hit.part % 2 == 1) ? -1.0 : 1.0;
+        return transformed ? worldNormal(transform, n) : n;
+    }
+    case PrimitiveKind::Cylinder:
+    case PrimitiveKind::Cone: {
+        Vec3 q = objectPoint(transform, hit.point);
+        if (hit.part == kSide) q.z() = kind == PrimitiveKind::Cylinder ? 0.0 : -q.z();
+        else q = Vec3(0, 0, hit.part == kBase ? -1.0 : 1.0);
+        return worldNormal(transform, q);
+    }
+    case PrimitiveKind::Quadric: return quadric.gradient(hit.point).normalized();
+    default: return Vec3::UnitY();
+    }
+}
+
+} // namespace pencil::exact

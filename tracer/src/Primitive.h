@@ -1,0 +1,76 @@
+#pragma once
+// Prepared geometry for exact ray tracing: every object of the Scene becomes a Primitive with
+// the intersection, inside test and normal POV-Ray 3.7 uses for it (its tolerances included),
+// CSG nodes hold their children. Dispatch is a switch on the kind, not a virtual call per ray.
+#include "pencil/parser/Scene.h"
+#include "pencil/tracer/Quadric.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pencil::exact {
+
+// POV-Ray's constants (frame.h): the tracer's behaviour at grazing angles depends on them.
+constexpr double kEpsilon = 1e-10;
+constexpr double kDepthTolerance = 1e-6;  // primitives' own minimum depth
+constexpr double kMinIsectDepth = 1e-4;   // every ray
+constexpr double kMaxDistance = 1e7;
+constexpr double kBoundHuge = 2e10;
+constexpr double kSmallTolerance = 1e-3;  // shadow rays
+constexpr double kConeTolerance = 1e-9;
+
+struct Ray {
+    Vec3 origin;
+    Vec3 direction; // unit length
+};
+
+struct Aabb {
+    Vec3 min = Vec3::Constant(-kBoundHuge), max = Vec3::Constant(kBoundHuge);
+    bool infinite() const { return (max - min).maxCoeff() >= kBoundHuge; }
+    bool hit(const Vec3& origin, const Vec3& invDir, double tMax) const;
+};
+
+struct Primitive;
+
+struct Hit {
+    double depth = 0;
+    Vec3 point;
+    const Primitive* primitive = nullptr;
+    int part = 0; // which face: box side, cone side/base/cap
+};
+
+enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Union, Merge, Intersection };
+
+struct Primitive {
+    PrimitiveKind kind = PrimitiveKind::Sphere;
+    bool inverted = false;
+    bool noShadow = false;
+    bool opaque = true; // no filter or transmit anywhere in its texture
+    const Texture* texture = nullptr;
+    const Interior* interior = nullptr;
+    const Primitive* csgParent = nullptr; // the top CSG object this belongs to, if any
+
+    // Geometry. Sphere: world centre/radius. Ellipsoid: object centre/radius + transform.
+    Vec3 centre = Vec3::Zero();
+    double radius = 1.0;
+    Vec3 corner1, corner2; // box, object space, ordered
+    double coneDist = 0;   // cone: canonical z of the base (0 for cylinders)
+    bool closed = true;    // cone/cylinder caps
+    Vec3 normal;           // plane: unit world normal
+    double planeD = 0;     // plane: n.x + d = 0
+    Quadric quadric;       // quadric: world coefficients
+    bool transformed = false;
+    Transform transform;   // object (or canonical) space -> world
+
+    std::vector<const Primitive*> children; // CSG
+    std::vector<const Primitive*> clips;    // clipped_by
+    Aabb bounds;
+
+    // All intersections with 0 < depth (after the primitive's own tolerances and clipping).
+    void intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& tests) const;
+    bool inside(const Vec3& p) const;
+    // The geometric normal at a hit, before the inverse flag and before facing the ray.
+    Vec3 normalAt(const Hit& hit) const;
+};
+
+} // namespace pencil::exact

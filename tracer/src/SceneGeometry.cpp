@@ -1,0 +1,251 @@
+#include "SceneGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pencil::exact {
+
+namespace {
+
+Aabb transformedBox(const Vec3& lo, const Vec3& hi, const Transform& t) {
+    Aabb b{Vec3::Constant(std::numeric_limits<double>::infinity()), Vec3::Constant(-std::numeric_limits<double>::infinity())};
+    for (int i = 0; i < 8; ++i) {
+        Vec3 c((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(), (i & 4) ? hi.z() : lo.z());
+        Vec3 p = t.point(c);
+        b.min = b.min.cwiseMin(p);
+        b.max = b.max.cwiseMax(p);
+    }
+    // A little slack: the bounds only cull, they must never cut a surface.
+    Vec3 pad = (b.max - b.min).cwiseAbs() * 1e-9 + Vec3::Constant(1e-9);
+    b.min -= pad;
+    b.max += pad;
+    return b;
+}
+
+Aabb intersectBoxes(const Aabb& a, const Aabb& b) { return Aabb{a.min.cwiseMax(b.min), a.max.cwiseMin(b.max)}; }
+Aabb uniteBoxes(const Aabb& a, const Aabb& b) { return Aabb{a.min.cwiseMin(b.min), a.max.cwiseMax(b.max)}; }
+
+// Is the linear part a rotation times a uniform scale? Then a sphere stays a sphere in world
+// space, as POV-Ray keeps it (it only switches to its ellipsoid code for other matrices).
+bool similarity(const Transform& t, double& scale) {
+    Eigen::Matrix3d m = t.matrix.block<3, 3>(0, 0);
+    Eigen::Matrix3d mtm = m.transpose() * m;
+    double s2 = mtm.trace() / 3.0;
+    if ((mtm - s2 * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-12 * s2) return false;
+    scale = std::sqrt(s2);
+    return true;
+}
+
+// POV-Ray's canonical space of cones and cylinders: z along the axis, unit radius at z = 1.
+Transform canonicalFrame(const Vec3& origin, const Vec3& axis, double radius, double length) {
+    Vec3 a = axis.normalized();
+    Vec3 helper = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    Vec3 u = a.cross(helper).normalized();
+    Vec3 v = a.cross(u);
+    Transform t;
+    t.matrix.block<3, 1>(0, 0) = u * radius;
+    t.matrix.block<3, 1>(0, 1) = v * radius;
+    t.matrix.block<3, 1>(0, 2) = a * length;
+    t.matrix.block<3, 1>(0, 3) = origin;
+    t.inverse = t.matrix.inverse();
+    return t;
+}
+
+} // namespace
+
+const Primitive* SceneGeometry::build(const Object& o, bool invert, const Primitive* csgTop) {
+    store_.emplace_back();
+    Primitive& p = store_.back();
+    const bool inverted = o.inverse != invert;
+    p.texture = o.texture.get();
+    p.interior = o.interior.get();
+    p.noShadow = o.noShadow;
+    p.inverted = inverted;
+    p.opaque = !o.texture || !o.texture->pigment.hasTransparency();
+    p.csgParent = csgTop;
+    p.transform = o.transform;
+    p.transformed = !o.transform.isIdentity();
+    const Transform& T = o.transform;
+
+    if (auto* s = std::get_if<SphereShape>(&o.shape)) {
+        double scale;
+        if (similarity(T, scale)) {
+            p.kind = PrimitiveKind::Sphere;
+            p.centre = T.point(s->centre);
+            p.radius = s->radius * scale;
+            p.bounds = Aabb{p.centre - Vec3::Constant(p.radius * (1 + 1e-9)), p.centre + Vec3::Constant(p.radius * (1 + 1e-9))};
+        } else {
+            p.kind = PrimitiveKind::Ellipsoid;
+            p.centre = s->centre;
+            p.radius = s->radius;
+            p.bounds = transformedBox(s->centre - Vec3::Constant(s->radius), s->centre + Vec3::Constant(s->radius), T);
+        }
+    } else if (auto* pl = std::get_if<PlaneShape>(&o.shape)) {
+        // n.x = d in object space; in world space through the inverse transpose.
+        p.kind = PrimitiveKind::Plane;
+        Quadric q = Quadric::plane(pl->normal, pl->distance).transformed(T);
+        double len = q.b.norm();
+        p.normal = q.b / len;
+        p.planeD = q.c / (2.0 * len);
+    } else if (auto* bx = std::get_if<BoxShape>(&o.shape)) {
+        p.kind = PrimitiveKind::Box;
+        p.corner1 = bx->corner1.cwiseMin(bx->corner2);
+        p.corner2 = bx->corner1.cwiseMax(bx->corner2);
+        p.bounds = transformedBox(p.corner1, p.corner2, T);
+    } else if (auto* cy = std::get_if<CylinderShape>(&o.shape)) {
+        p.kind = PrimitiveKind::Cylinder;
+        p.closed = !cy->open;
+        Vec3 axis = cy->cap - cy->base;
+        p.transform = canonicalFrame(cy->base, axis, cy->radius, axis.norm()).then(T);
+        p.bounds = transformedBox(Vec3(-1, -1, 0), Vec3(1, 1, 1), p.transform);
+    } else if (auto* cn = std::get_if<ConeShape>(&o.shape)) {
+        p.closed = !cn->open;
+        Vec3 base = cn->base, apex = cn->cap;
+        double rb = cn->baseRadius, ra = cn->capRadius;
+        double len = (apex - base).norm();
+        Vec3 axis = (apex - base) / len;
+        if (std::abs(ra - rb) < kEpsilon) {
+            p.kind = PrimitiveKind::Cylinder;
+            p.transform = canonicalFrame(base, axis, ra, len).then(T);
+        } else {
+            if (ra < rb) { // the bigger end at z = 1
+                std::swap(base, apex);
+                std::swap(rb, ra);
+                axis = -axis;
+            }
+            double tmpf = rb * len / (ra - rb);
+            Vec3 origin = base - axis * tmpf;
+            double tlen = tmpf + len;
+            if ((ra - rb) * len / tlen < kEpsilon) {
+                p.kind = PrimitiveKind::Cylinder;
+                p.transform = canonicalFrame(base, axis, ra, len).then(T);
+            } else {
+                p.kind = PrimitiveKind::Cone;
+                p.coneDist = tmpf / tlen;
+                p.transform = canonicalFrame(origin, axis, ra, tlen).then(T);
+            }
+        }
+        p.bounds = transformedBox(Vec3(-1, -1, p.kind == PrimitiveKind::Cone ? p.coneDist : 0.0), Vec3(1, 1, 1),
+                                  p.transform);
+    } else if (auto* qd = std::get_if<QuadricShape>(&o.shape)) {
+        p.kind = PrimitiveKind::Quadric;
+        p.quadric = Quadric::fromPovCoefficients(qd->coefficients).transformed(T);
+    } else {
+        // CSG. difference = intersection with the later children inverted; an inverted CSG
+        // inverts its children and swaps union/merge with intersection (De Morgan), as POV-Ray.
+        PrimitiveKind k = o.kind == ObjectKind::Union ? PrimitiveKind::Union
+                          : o.kind == ObjectKind::Merge ? PrimitiveKind::Merge
+                                                        : PrimitiveKind::Intersection;
+        if (inverted) k = k == PrimitiveKind::Intersection ? PrimitiveKind::Merge : PrimitiveKind::Intersection;
+        p.kind = k;
+        const Primitive* top = csgTop ? csgTop : &p;
+        for (std::size_t i = 0; i < o.children.size(); ++i) {
+            bool childInvert = inverted != (o.kind == ObjectKind::Difference && i > 0);
+            p.children.push_back(build(*o.children[i], childInvert, top));
+        }
+        bool first = true;
+        Aabb b;
+        for (const Primitive* c : p.children) {
+            if (p.kind == PrimitiveKind::Intersection) {
+                b = first ? c->bounds : intersectBoxes(b, c->bounds);
+            } else {
+                b = first ? c->bounds : uniteBoxes(b, c->bounds);
+            }
+            first = false;
+        }
+        p.bounds = b;
+        for (const Primitive* c : p.children)
+            if (!c->opaque) p.opaque = false;
+    }
+    for (const auto& clip : o.clippedBy) {
+        const Primitive* c = build(*clip, false, nullptr);
+        p.clips.push_back(c);
+        if (!c->inverted) p.bounds = intersectBoxes(p.bounds, c->bounds);
+    }
+    if (p.inverted && p.kind != PrimitiveKind::Union && p.kind != PrimitiveKind::Merge &&
+        p.kind != PrimitiveKind::Intersection)
+        p.bounds = Aabb{}; // an inverted primitive's surface is bounded, but keep culling conservative
+    return &p;
+}
+
+SceneGeometry::SceneGeometry(const Scene& scene) {
+    std::vector<const Primitive*> bounded;
+    for (const auto& o : scene.objects) {
+        const Primitive* p = build(*o, false, nullptr);
+        if (p->bounds.infinite()) unbounded_.push_back(p);
+        else bounded.push_back(p);
+    }
+    ordered_ = std::move(bounded);
+    if (!ordered_.empty()) buildBvh(0, static_cast<int>(ordered_.size()));
+}
+
+int SceneGeometry::buildBvh(int first, int count) {
+    int index = static_cast<int>(nodes_.size());
+    nodes_.push_back(Node{});
+    Aabb box = ordered_[first]->bounds;
+    for (int i = first + 1; i < first + count; ++i) box = uniteBoxes(box, ordered_[i]->bounds);
+    nodes_[index].box = box;
+    if (count <= 2) {
+        nodes_[index].first = first;
+        nodes_[index].count = count;
+        return index;
+    }
+    // Median split along the widest axis of the centres.
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int i = first; i < first + count; ++i) {
+        Vec3 c = (ordered_[i]->bounds.min + ordered_[i]->bounds.max) * 0.5;
+        lo = lo.cwiseMin(c);
+        hi = hi.cwiseMax(c);
+    }
+    int axis;
+    (hi - lo).maxCoeff(&axis);
+    auto begin = ordered_.begin() + first;
+    std::nth_element(begin, begin + count / 2, begin + count, [axis](const Primitive* a, const Primitive* b) {
+        return a->bounds.min[axis] + a->bounds.max[axis] < b->bounds.min[axis] + b->bounds.max[axis];
+    });
+    int left = buildBvh(first, count / 2);
+    int right = buildBvh(first + count / 2, count - count / 2);
+    nodes_[index].left = left;
+    nodes_[index].right = right;
+    return index;
+}
+
+void SceneGeometry::consider(const Primitive& p, const Ray& ray, bool shadowRay, double& closest, Hit& best,
+                             bool& found, std::vector<Hit>& scratch, RayCounters& counters) const {
+    if (shadowRay && p.noShadow) return;
+    scratch.clear();
+    p.intersect(ray, scratch, counters.tests);
+    for (const Hit& h : scratch) {
+        if (h.depth < closest && h.depth >= kMinIsectDepth && (!shadowRay || h.depth > kSmallTolerance)) {
+            best = h;
+            closest = h.depth;
+            found = true;
+        }
+    }
+}
+
+bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit& best, std::vector<Hit>& scratch,
+                            RayCounters& counters) const {
+    double closest = maxDepth;
+    bool found = false;
+    for (const Primitive* p : unbounded_) consider(*p, ray, shadowRay, closest, best, found, scratch, counters);
+    if (nodes_.empty()) return found;
+    Vec3 inv(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& n = nodes_[stack[--top]];
+        if (!n.box.hit(ray.origin, inv, closest)) continue;
+        if (n.left < 0) {
+            for (int i = n.first; i < n.first + n.count; ++i)
+                consider(*ordered_[i], ray, shadowRay, closest, best, found, scratch, counters);
+        } else if (top + 2 <= 128) {
+            stack[top++] = n.right;
+            stack[top++] = n.left;
+        }
+    }
+    return found;
+}
+
+} // namespace pencil::exact
