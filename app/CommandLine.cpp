@@ -64,6 +64,9 @@ void takeParseOptions(std::vector<std::string>& args, ParseOptions& options) {
         else if (a == "--skip-unsupported") options.skipUnsupported = true;
         else if (a == "--max-iterations") options.maxIterations = parseCount(value(a), a);
         else if (a.rfind("--max-iterations=", 0) == 0) options.maxIterations = parseCount(a.substr(17), "--max-iterations");
+        else if (a == "--max-array-elements") options.maxArrayElements = parseCount(value(a), a);
+        else if (a == "--max-objects") options.maxObjects = parseCount(value(a), a);
+        else if (a == "--max-string-length") options.maxStringLength = parseCount(value(a), a);
         else if (a == "--max-macro-depth") options.maxMacroDepth = static_cast<int>(parseCount(value(a), a));
         else if (a == "--max-include-depth") options.maxIncludeDepth = static_cast<int>(parseCount(value(a), a));
         else rest.push_back(a);

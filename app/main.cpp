@@ -51,5 +51,10 @@ int main(int argc, char** argv) {
     } catch (const std::bad_alloc&) {
         std::cerr << "pencil: out of memory\n";
         return 2;
+    } catch (const std::exception& e) {
+        // Anything else (an image that cannot be written, a file system error) is reported,
+        // never a crash.
+        std::cerr << "pencil " << command << ": " << e.what() << "\n";
+        return 2;
     }
 }

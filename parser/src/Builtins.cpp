@@ -230,9 +230,9 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     case kw_bitwise_or:
     case kw_bitwise_xor: {
         auto a = arguments(fn, 2, 1000);
-        auto r = static_cast<long long>(requireFloat(in_, fn, a[0], 1));
+        auto r = in_.checkedInteger(requireFloat(in_, fn, a[0], 1), fn);
         for (std::size_t i = 1; i < a.size(); ++i) {
-            auto x = static_cast<long long>(requireFloat(in_, fn, a[i], static_cast<int>(i + 1)));
+            auto x = in_.checkedInteger(requireFloat(in_, fn, a[i], static_cast<int>(i + 1)), fn);
             r = fn.keyword == kw_bitwise_and ? (r & x) : fn.keyword == kw_bitwise_or ? (r | x) : (r ^ x);
         }
         return Numeric::scalar(static_cast<double>(r));
@@ -275,14 +275,14 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     case kw_seed: {
         auto a = arguments(fn, 1, 1);
         // The generator starts from the seed truncated to an int, wrapped to 32 bits.
-        auto s = static_cast<std::int64_t>(requireFloat(in_, fn, a[0], 1));
+        auto s = in_.checkedInteger(requireFloat(in_, fn, a[0], 1), fn);
         in_.randomStreams_.push_back(static_cast<std::uint32_t>(static_cast<std::int32_t>(s)));
         return Numeric::scalar(static_cast<double>(in_.randomStreams_.size() - 1));
     }
     case kw_rand: {
         auto a = arguments(fn, 1, 1);
         double s = requireFloat(in_, fn, a[0], 1);
-        auto k = static_cast<long>(s);
+        auto k = static_cast<long>(in_.checkedInteger(s, fn));
         if (k < 0 || k >= static_cast<long>(in_.randomStreams_.size()))
             in_.error(fn, "rand() of a value that is not a random stream from seed()");
         // POV-Ray 3.7's stream generator: a 32-bit linear congruential step; the new state
@@ -335,13 +335,15 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         Token name = in_.next();
         if (name.kind != TokenKind::Identifier) in_.unexpected(name, "an array identifier");
         auto sym = in_.lookupChecked(name);
-        auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
-        if (!arr) in_.error(name, "'" + in_.spelling(name) + "' is not an array");
+        auto* arrp = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
+        if (!arrp) in_.error(name, "'" + in_.spelling(name) + "' is not an array");
+        auto keep = *arrp; // the dimension expression may redeclare the array
+        auto* arr = &keep;
         double r = static_cast<double>((*arr)->dims.size());
         if (fn.keyword == kw_dimension_size) {
             in_.expect(Punct::Comma, "after the array");
             Token at = in_.lookahead();
-            auto d = static_cast<long>(in_.parseFloat());
+            auto d = static_cast<long>(std::clamp(in_.parseInteger(), -1000LL, 1000LL));
             r = (d < 1 || d > static_cast<long>((*arr)->dims.size())) ? 0.0
                                                                       : (*arr)->dims[static_cast<std::size_t>(d - 1)];
             (void)at;

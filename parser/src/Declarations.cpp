@@ -83,6 +83,7 @@ std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a)
         double i = parseFloat();
         expect(Punct::RBracket, "after the array index");
         // POV-Ray truncates (int)(i + 1e-10), so 1.9999999999999 is 2.
+        if (!std::isfinite(i)) error(at, "array index for '" + spelling(name) + "' is not a finite number");
         if (i < -1e-10) error(at, "negative array index for '" + spelling(name) + "'");
         double k = std::floor(i + 1e-10);
         if (k >= a.dims[dim])
@@ -169,11 +170,14 @@ void Interpreter::directiveDeclare(const Token& d, bool local) {
 void Interpreter::assignArrayElement(const Token& nameTok, const std::shared_ptr<Symbol>& sym, bool) {
     auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
     if (!arr) error(nameTok, "'" + spelling(nameTok) + "' is not an array");
-    ArrayValue& a = **arr;
+    auto keep = *arr; // the index or the value may redeclare the array itself
+    ArrayValue& a = *keep;
     std::size_t index = parseArrayIndex(nameTok, a);
     expect(Punct::Equal, "in the array element assignment");
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
+    auto* now = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
+    if (!now || *now != keep) error(nameTok, "'" + spelling(nameTok) + "' was redeclared while assigning to one of its elements");
     // The first assignment fixes the element type of the array.
     for (const auto& e : a.elements) {
         if (std::holds_alternative<std::monostate>(e)) continue;
@@ -192,11 +196,13 @@ std::vector<int> Interpreter::parseArrayDims(const Token& at) {
         double n = parseFloat();
         expect(Punct::RBracket, "after the array size");
         n = std::floor(n + 1e-10);
-        if (n < 1 || n > 1e8) error(sizeAt, "array size " + std::to_string(static_cast<long long>(n)) + " is out of range");
+        if (!std::isfinite(n) || n < 1 || n > 1e8) error(sizeAt, "array size " + std::to_string(static_cast<long long>(n)) + " is out of range");
         if (dims.size() == 5) error(sizeAt, "arrays have at most 5 dimensions");
         dims.push_back(static_cast<int>(n));
         total *= static_cast<std::size_t>(n);
-        if (total > 10'000'000) error(sizeAt, "array of more than 10 million elements");
+        if (total > options_.maxArrayElements)
+            error(sizeAt, "array of more than " + std::to_string(options_.maxArrayElements) +
+                              " elements (raise the limit with --max-array-elements)");
     }
     if (dims.empty()) unexpected(lookahead(), "'[' with the array size");
     (void)at;
@@ -276,6 +282,11 @@ Value Interpreter::parseRValue(bool allowObjects) {
             arr->dims = parseArrayDims(t);
             std::size_t total = 1;
             for (int d : arr->dims) total *= static_cast<std::size_t>(d);
+            // All arrays together: a loop declaring big arrays must not exhaust the memory.
+            arrayElements_ += total;
+            if (arrayElements_ > 4 * options_.maxArrayElements)
+                error(t, "arrays of more than " + std::to_string(4 * options_.maxArrayElements) +
+                             " elements in all (raise the limit with --max-array-elements)");
             arr->elements.resize(total);
             if (lookahead().is(Punct::LBrace)) {
                 // Nested initialiser lists, one level per dimension, filled row-major.
@@ -333,7 +344,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
             if (fr.pos < fr.end && toks[fr.pos].is(kw_internal)) {
                 next();
                 expect(Punct::LParen, "after 'internal'");
-                f->internal = static_cast<int>(parseFloat());
+                f->internal = static_cast<int>(std::clamp(parseInteger(), -1LL, 1000LL));
                 expect(Punct::RParen, "to close 'internal'");
                 expect(Punct::RBrace, "to close the function body");
                 return std::shared_ptr<const FunctionDef>(f);

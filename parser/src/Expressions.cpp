@@ -307,7 +307,10 @@ Numeric ExpressionParser::identifierValue(const Token& t) {
     auto sym = in_.lookupChecked(t);
     const Value& v = sym->value;
     if (auto* n = std::get_if<Numeric>(&v)) return *n;
-    if (auto* f = std::get_if<std::shared_ptr<const FunctionDef>>(&v)) return callUserFunction(t, **f);
+    if (auto* f = std::get_if<std::shared_ptr<const FunctionDef>>(&v)) {
+        auto keep = *f; // the arguments may redeclare the function
+        return callUserFunction(t, *keep);
+    }
     if (auto* a = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
         auto keep = *a; // the element expression may redeclare the array
         const Value& e = in_.arrayElement(t, *keep);
@@ -336,6 +339,17 @@ double Interpreter::parseFloat() {
     Numeric n = parseNumeric();
     if (!n.isFloat()) error(at, "expected a float, found a " + std::to_string(n.size) + "-component vector");
     return n.v[0];
+}
+
+long long Interpreter::checkedInteger(double v, const Token& at) {
+    if (!std::isfinite(v) || std::abs(v) > 9007199254740992.0)
+        error(at, "expected an integer, found " + std::string(std::isfinite(v) ? "a number too large" : "a value that is not finite"));
+    return static_cast<long long>(v);
+}
+
+long long Interpreter::parseInteger() {
+    Token at = lookahead();
+    return checkedInteger(parseFloat(), at);
 }
 
 Vec3 Interpreter::parseVector3() {

@@ -58,9 +58,13 @@ public:
     Numeric parseNumeric();        // a float/vector/colour at POV-Ray's parameter level (+ - and tighter)
     Numeric parseExpression();     // the full grammar (?:, & |, comparisons)
     double parseFloat();
+    // A float used as an integer (sizes, indices, widths): finite and within +-2^53, truncated.
+    long long checkedInteger(double v, const Token& at);
+    long long parseInteger();
     Vec3 parseVector3();
     Colour parseColour();          // colour keywords, expressions, component modifiers
     std::string parseString();
+    std::string parseStringAfter(const Token& first);
     Value parseRValue(bool allowObjects = true); // any value (for #declare and macro arguments)
     bool isStringStart(const Token& t);
 
@@ -95,6 +99,16 @@ public:
         Interpreter& in_;
     };
     static constexpr int kMaxNesting = 2000;
+    // Every recursive path of the parser passes through next(); it checks the stack depth
+    // itself, so that no construct nested too deeply can overflow the stack (the parser runs
+    // on a thread with a large stack, see Parser.cpp).
+    void checkStack(const Token& at) {
+        char here;
+        if (stackBase_ && static_cast<std::size_t>(stackBase_ - &here) > stackBudget_)
+            error(at, "constructs nested too deeply (parser stack exhausted)");
+    }
+    std::size_t stackBudget_ = std::size_t(6) << 20;
+    char* stackBase_ = nullptr;
 
     const ParseOptions& options() const { return options_; }
     Interner& interner() { return interner_; }
@@ -176,6 +190,9 @@ private:
     std::set<std::string> warningsShown_;
     int macroDepth_ = 0;
     int nesting_ = 0;
+    std::size_t arrayElements_ = 0;
+    std::uint64_t iterations_ = 0;
+    std::size_t objectsFrozen_ = 0;
     int includeDepth_ = 0;
     double languageVersion_ = 3.7; // what `version` reads before any #version
     bool versionSet_ = false;

@@ -10,11 +10,12 @@ bool startsNumericValue(Interpreter& in, const Token& t);
 
 namespace {
 
-std::shared_ptr<ObjectNode> cloneNode(const ObjectNode& n) {
-    auto c = std::make_shared<ObjectNode>(n);
-    for (auto& child : c->children) child = cloneNode(*child);
-    for (auto& clip : c->clippedBy) clip = cloneNode(*clip);
-    return c;
+// A copy that shares its children: object { Id } is cheap even for deep trees. Children are
+// copied only when a transform has to change them (copy on write, see transformNode).
+std::shared_ptr<ObjectNode> cloneNode(const ObjectNode& n) { return std::make_shared<ObjectNode>(n); }
+
+void ensureUnique(std::shared_ptr<ObjectNode>& p) {
+    if (p.use_count() > 1) p = std::make_shared<ObjectNode>(*p);
 }
 
 // Applies a transform after everything the object already has: shape, attached textures
@@ -32,8 +33,14 @@ void transformNode(ObjectNode& n, const Transform& t) {
         l->light.pointAt = t.point(l->light.pointAt);
         n.light = l;
     }
-    for (auto& child : n.children) transformNode(*child, t);
-    for (auto& clip : n.clippedBy) transformNode(*clip, t);
+    for (auto& child : n.children) {
+        ensureUnique(child);
+        transformNode(*child, t);
+    }
+    for (auto& clip : n.clippedBy) {
+        ensureUnique(clip);
+        transformNode(*clip, t);
+    }
 }
 
 ObjectKind kindOf(Keyword k) {
@@ -266,6 +273,9 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
                 child = parseObject(t);
             }
             if (child) {
+                // The freezing and the tracer walk trees recursively: bound their depth.
+                if (child->depth + 1 > 1000) error(t, "objects nested deeper than 1000 levels");
+                node->depth = std::max(node->depth, child->depth + 1);
                 node->children.push_back(child);
                 ++children;
             }
@@ -333,7 +343,11 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
                     continue;
                 }
                 if (!isObjectStart(c)) unexpected(c, "an object in clipped_by");
-                if (auto clip = parseObject(c)) node->clippedBy.push_back(clip);
+                if (auto clip = parseObject(c)) {
+                    if (clip->depth + 1 > 1000) error(c, "objects nested deeper than 1000 levels");
+                    node->depth = std::max(node->depth, clip->depth + 1);
+                    node->clippedBy.push_back(clip);
+                }
             }
             (void)cb;
             break;

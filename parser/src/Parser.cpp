@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
-#include <regex>
+#include <cctype>
+
+#include <pthread.h>
 
 namespace pencil {
 namespace sdl {
@@ -18,7 +20,18 @@ Interpreter::Interpreter(const ParseOptions& options)
 
 // "// -w320 -h240" in the first lines: the intended image size (POV-Ray distribution convention).
 void readHeaderSize(const std::string& text, Scene& scene) {
-    static const std::regex width(R"([-+][wW](\d+))"), height(R"([-+][hH](\d+))");
+    // "-w320" / "+W320": a sign, the letter, digits. Written by hand: std::regex recurses per
+    // character and overflows the stack on very long comment lines.
+    auto find = [](const std::string& s, char letter) -> std::optional<int> {
+        for (std::size_t i = 0; i + 2 < s.size(); ++i) {
+            if ((s[i] != '-' && s[i] != '+') || std::tolower(static_cast<unsigned char>(s[i + 1])) != letter) continue;
+            std::size_t j = i + 2;
+            long long v = 0;
+            while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j])) && v < 1000000) v = v * 10 + (s[j++] - '0');
+            if (j > i + 2 && v > 0 && v <= 100000) return static_cast<int>(v);
+        }
+        return std::nullopt;
+    };
     std::size_t pos = 0;
     for (int line = 0; line < 40 && pos < text.size(); ++line) {
         std::size_t end = text.find('\n', pos);
@@ -28,9 +41,8 @@ void readHeaderSize(const std::string& text, Scene& scene) {
         auto c = l.find("//");
         if (c == std::string::npos) continue;
         std::string comment = l.substr(c + 2);
-        std::smatch m;
-        if (!scene.headerWidth && std::regex_search(comment, m, width)) scene.headerWidth = std::stoi(m[1]);
-        if (!scene.headerHeight && std::regex_search(comment, m, height)) scene.headerHeight = std::stoi(m[1]);
+        if (!scene.headerWidth) scene.headerWidth = find(comment, 'w');
+        if (!scene.headerHeight) scene.headerHeight = find(comment, 'h');
         if (scene.headerWidth && scene.headerHeight) return;
     }
 }
@@ -82,8 +94,12 @@ Scene Interpreter::run(std::uint32_t mainFile) {
 } // namespace sdl
 
 namespace {
-Scene runParser(const ParseOptions& options, const std::function<std::uint32_t(sdl::Interpreter&)>& load) {
+Scene runParserHere(const ParseOptions& options, const std::function<std::uint32_t(sdl::Interpreter&)>& load,
+                    std::size_t stackBudget) {
     sdl::Interpreter interp(options);
+    char base;
+    interp.stackBase_ = &base;
+    interp.stackBudget_ = stackBudget;
     std::uint32_t index;
     try {
         index = load(interp);
@@ -95,6 +111,38 @@ Scene runParser(const ParseOptions& options, const std::function<std::uint32_t(s
     } catch (const sdl::LexError& e) {
         interp.lexFailure(e);
     }
+}
+
+// Scene files may nest macros, includes and expressions deeply; the parser is recursive, so it
+// runs on a thread with a 512 MiB stack (reserved, touched only as used) and checks its depth.
+Scene runParser(const ParseOptions& options, const std::function<std::uint32_t(sdl::Interpreter&)>& load) {
+    struct Job {
+        const ParseOptions* options;
+        const std::function<std::uint32_t(sdl::Interpreter&)>* load;
+        std::optional<Scene> scene;
+        std::exception_ptr error;
+    } job{&options, &load, std::nullopt, nullptr};
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    pthread_attr_setstacksize(&attr, std::size_t(512) << 20);
+    pthread_t thread;
+    auto body = [](void* p) -> void* {
+        auto* j = static_cast<Job*>(p);
+        try {
+            j->scene = runParserHere(*j->options, *j->load, std::size_t(400) << 20);
+        } catch (...) {
+            j->error = std::current_exception();
+        }
+        return nullptr;
+    };
+    if (pthread_create(&thread, &attr, body, &job) != 0) {
+        pthread_attr_destroy(&attr);
+        return runParserHere(options, load, std::size_t(6) << 20); // no thread to be had: parse here, with the default stack
+    }
+    pthread_attr_destroy(&attr);
+    pthread_join(thread, nullptr);
+    if (job.error) std::rethrow_exception(job.error);
+    return std::move(*job.scene);
 }
 } // namespace
 

@@ -254,6 +254,9 @@ bool Interpreter::reportUnsupported(const UnsupportedList& list, const Token& us
 std::shared_ptr<const Object> Interpreter::freeze(const ObjectNode& node,
                                                   const std::shared_ptr<const Texture>& inherited,
                                                   const std::shared_ptr<const Interior>& inheritedInterior) {
+    if (++objectsFrozen_ > options_.maxObjects)
+        error(node.object.location, "the scene has more than " + std::to_string(options_.maxObjects) +
+                                        " objects (raise the limit with --max-objects)");
     auto o = std::make_shared<Object>(node.object);
     o->texture = node.texture ? std::make_shared<const Texture>(node.texture->value) : inherited;
     o->interior = node.interior ? std::make_shared<const Interior>(node.interior->value) : inheritedInterior;

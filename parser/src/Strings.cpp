@@ -57,6 +57,14 @@ bool Interpreter::isStringStart(const Token& t) {
 
 std::string Interpreter::parseString() {
     Token t = next();
+    std::string s = parseStringAfter(t);
+    if (s.size() > options_.maxStringLength)
+        error(t, "string of " + std::to_string(s.size()) + " bytes is longer than the limit of " +
+                     std::to_string(options_.maxStringLength) + " (raise it with --max-string-length)");
+    return s;
+}
+
+std::string Interpreter::parseStringAfter(const Token& t) {
     auto open = [&] { expect(Punct::LParen, "after", t); };
     auto close = [&] { expect(Punct::RParen, "to close", t); };
     switch (t.kind) {
@@ -84,23 +92,23 @@ std::string Interpreter::parseString() {
             open();
             double v = parseFloat();
             expect(Punct::Comma, "in str()");
-            int w = static_cast<int>(parseFloat());
+            int w = static_cast<int>(std::clamp(parseInteger(), -1000000LL, 1000000LL));
             expect(Punct::Comma, "in str()");
-            int p = static_cast<int>(parseFloat());
+            int p = static_cast<int>(std::clamp(parseInteger(), -1000000LL, 1000000LL));
             close();
             return formatFloat(v, w, p);
         }
         case kw_vstr: {
             open();
-            int n = static_cast<int>(parseFloat());
+            int n = static_cast<int>(std::clamp(parseInteger(), -1000000LL, 1000000LL));
             expect(Punct::Comma, "in vstr()");
             Numeric v = parseNumeric();
             expect(Punct::Comma, "in vstr()");
             std::string sep = parseString();
             expect(Punct::Comma, "in vstr()");
-            int w = static_cast<int>(parseFloat());
+            int w = static_cast<int>(std::clamp(parseInteger(), -1000000LL, 1000000LL));
             expect(Punct::Comma, "in vstr()");
-            int p = static_cast<int>(parseFloat());
+            int p = static_cast<int>(std::clamp(parseInteger(), -1000000LL, 1000000LL));
             close();
             n = std::clamp(n, 2, 5);
             // The value is not broadcast here: missing components print as 0.
@@ -116,9 +124,9 @@ std::string Interpreter::parseString() {
             std::string s = parseString();
             expect(Punct::Comma, "in substr()");
             Token at = lookahead();
-            long start = static_cast<long>(parseFloat());
+            long start = static_cast<long>(std::clamp(parseInteger(), -(1LL << 40), 1LL << 40));
             expect(Punct::Comma, "in substr()");
-            long len = static_cast<long>(parseFloat());
+            long len = static_cast<long>(std::clamp(parseInteger(), -(1LL << 40), 1LL << 40));
             close();
             // 1-based start, as POV-Ray.
             if (start < 1 || len < 0 || start - 1 + len > static_cast<long>(s.size()))
@@ -129,7 +137,7 @@ std::string Interpreter::parseString() {
         case kw_chr: {
             open();
             Token at = lookahead();
-            long c = static_cast<long>(parseFloat());
+            long c = static_cast<long>(std::clamp(parseInteger(), -(1LL << 40), 1LL << 40));
             close();
             if (c < 0 || c > 65535) error(at, "chr() of " + std::to_string(c) + " is out of range (0..65535)");
             std::string r; // UTF-8

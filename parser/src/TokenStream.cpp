@@ -42,6 +42,10 @@ Token Interpreter::rawNext() {
 }
 
 Token Interpreter::next() {
+    if (stackBase_) {
+        char here;
+        if (static_cast<std::size_t>(stackBase_ - &here) > stackBudget_) checkStack(rawAt(0));
+    }
     for (;;) {
         if (!pushback_.empty()) {
             Token t = pushback_.back();
@@ -318,15 +322,17 @@ void Interpreter::directiveIfdef(const Token& d, bool wantDefined) {
         defined = sym != nullptr;
         if (defined && rawAt(0).is(Punct::LBracket)) {
             // #ifdef (A[i]): is that element initialised?
-            auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
-            if (!arr) error(rawAt(0), "'" + spelling(name) + "' is not an array");
+            auto* arrp = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
+            if (!arrp) error(rawAt(0), "'" + spelling(name) + "' is not an array");
+            auto keep = *arrp; // the index expression may redeclare the array
+            auto* arr = &keep;
             std::size_t index = 0;
             for (std::size_t dim = 0; rawAt(0).is(Punct::LBracket); ++dim) {
                 rawNext();
                 double i = parseFloat();
                 Token rb = expect(Punct::RBracket, "after the array index");
                 if (dim >= (*arr)->dims.size()) error(rb, "too many indices for '" + spelling(name) + "'");
-                long k = static_cast<long>(i);
+                long k = static_cast<long>(std::clamp(checkedInteger(i, rb), -1LL, 1LL << 40));
                 if (k < 0 || k >= (*arr)->dims[dim]) {
                     defined = false;
                     index = ~std::size_t(0);
@@ -348,7 +354,9 @@ void Interpreter::directiveIfdef(const Token& d, bool wantDefined) {
 }
 
 void Interpreter::checkIterations(Block& b) {
-    if (++b.iterations > options_.maxIterations)
+    ++b.iterations;
+    // Counted over all loops: nested loops must not multiply the limit.
+    if (++iterations_ > options_.maxIterations)
         error(b.where, "loop exceeded " + std::to_string(options_.maxIterations) +
                            " iterations (raise the limit with --max-iterations)");
 }

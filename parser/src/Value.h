@@ -69,6 +69,7 @@ struct ObjectNode {
     std::vector<std::shared_ptr<ObjectNode>> clippedBy;
     UnsupportedList unsupported;
     std::shared_ptr<const LightItem> light; // a light_source used as an object (in CSG)
+    int depth = 1; // nesting depth of the CSG tree below and including this node
 };
 
 struct MacroDef {

@@ -17,7 +17,10 @@ struct ParseOptions {
     std::vector<std::pair<std::string, std::string>> declares;   // -D NAME=VALUE
     bool skipUnsupported = false; // unsupported features become warnings and the item is left out
     bool standardIncludes = true; // search POV-Ray's include folder last
-    std::uint64_t maxIterations = 10'000'000; // per #while / #for loop
+    std::uint64_t maxIterations = 10'000'000; // #while / #for iterations, all loops together
+    std::size_t maxArrayElements = 10'000'000; // one array (4x that for all arrays together)
+    std::size_t maxStringLength = 16u << 20;  // bytes in one string
+    std::size_t maxObjects = 5'000'000;       // objects in the finished scene (CSG children included)
     int maxMacroDepth = 1000;
     int maxIncludeDepth = 64;
     int imageWidth = 320, imageHeight = 240; // image_width / image_height

@@ -1,0 +1,3 @@
+// exit 2 where the error does not start a line: #debug text without a newline is glued to the front of "FILE:LINE:COL: error:"
+#debug "x"
+#error "y"
