@@ -44,3 +44,12 @@ set_tests_properties("cli: pencil parse on the default scene" PROPERTIES LABELS 
 add_test(NAME "reference: pencil reference runs POV-Ray deterministically and caches"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_reference.py --pencil $<TARGET_FILE:pencil>)
 set_tests_properties("reference: pencil reference runs POV-Ray deterministically and caches" PROPERTIES LABELS reference)
+
+add_test(NAME "robustness: every fuzzer finding ends cleanly"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_robustness.py --pencil $<TARGET_FILE:pencil>)
+set_tests_properties("robustness: every fuzzer finding ends cleanly" PROPERTIES LABELS robustness)
+
+add_test(NAME "render: scenes/render agree with POV-Ray 3.7"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render/run_render_golden.py --pencil $<TARGET_FILE:pencil>
+                 --dir ${PROJECT_SOURCE_DIR}/scenes/render)
+set_tests_properties("render: scenes/render agree with POV-Ray 3.7" PROPERTIES LABELS render)

@@ -76,8 +76,14 @@ Numeric ExpressionParser::colourKeyword(const Token& kw) {
         for (int i = 0; i < 5; ++i) c.v[i] = comp(i);
         break;
     }
-    if (kw.keyword == kw_srgb || kw.keyword == kw_srgbf || kw.keyword == kw_srgbt || kw.keyword == kw_srgbft)
-        for (int i = 0; i < 3; ++i) c.v[i] = srgbToLinear(c.v[i]);
+    if (kw.keyword == kw_srgb || kw.keyword == kw_srgbf || kw.keyword == kw_srgbt || kw.keyword == kw_srgbft) {
+        // From sRGB into the working space: linear light, then the assumed_gamma power if any.
+        double g = in_.workingGamma();
+        for (int i = 0; i < 3; ++i) {
+            double lin = srgbToLinear(c.v[i]);
+            c.v[i] = g == 1.0 || lin <= 0.0 ? lin : std::pow(lin, 1.0 / g);
+        }
+    }
     return c;
 }
 

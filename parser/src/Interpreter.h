@@ -114,6 +114,7 @@ public:
     Interner& interner() { return interner_; }
     std::ostream& messages() { return *messages_; }
     double languageVersion() const { return languageVersion_; }
+    double workingGamma() const { return scene_.settings.assumedGamma.value_or(1.0); }
 
 private:
     friend class ExpressionParser;

@@ -108,7 +108,7 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
     Rgb result = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
     if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)
         for (const LightSource& light : scene_.lights)
-            result += lightContribution(light, hit.point, normal, ray, C, finish, att, counters, scratch);
+            result += lightContribution(light, hit.point, normal, ray, interiors, C, finish, att, counters, scratch);
 
     Rgb filCol(C.red * C.filter + C.transmit, C.green * C.filter + C.transmit, C.blue * C.filter + C.transmit);
     if (finish.conserveEnergy)
@@ -137,14 +137,15 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
     // Under total internal reflection the reflection was already traced by refract().
     if (!tir && (reflec != 0.0).any()) {
         Rgb rflCol = reflect(hit.point, ray, normal, reflWeight, level, interiors, counters, scratch);
-        if (finish.reflectionExponent != 1.0) rflCol = rflCol.pow(finish.reflectionExponent);
+        // exponent E raises the reflected colour to 1/E (POV-Ray stores the reciprocal).
+        if (finish.reflectionExponent != 1.0) rflCol = rflCol.pow(1.0 / finish.reflectionExponent);
         result += reflec * rflCol;
     }
     return result;
 }
 
 Rgb ExactTracer::lightContribution(const LightSource& light, const Vec3& point, const Vec3& normal, const Ray& eye,
-                                   const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
+                                   const InteriorStack& interiors, const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
                                    std::vector<Hit>& scratch) const {
     Vec3 toLight = light.position - point;
     double distance = toLight.norm();
@@ -169,7 +170,8 @@ Rgb ExactTracer::lightContribution(const LightSource& light, const Vec3& point, 
     if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
     if (normal.dot(toLight) < kEpsilon) return Rgb::Zero(); // the light is behind the surface
 
-    if (!light.shadowless && !shadow(point, toLight, distance, lightColour, counters, scratch)) return Rgb::Zero();
+    if (!light.shadowless && !shadow(point, toLight, distance, interiors, lightColour, counters, scratch))
+        return Rgb::Zero();
     if (!((lightColour.abs() > kEpsilon).any())) return Rgb::Zero();
 
     const Rgb rgb = pigment.rgb();
@@ -204,11 +206,14 @@ Rgb ExactTracer::lightContribution(const LightSource& light, const Vec3& point, 
     return out;
 }
 
-bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance, Rgb& colour, RayCounters& counters,
-                         std::vector<Hit>& scratch) const {
+bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance, const InteriorStack& eyeInteriors,
+                         Rgb& colour, RayCounters& counters, std::vector<Hit>& scratch) const {
     // TracePointLightShadowRay without the per-thread blocker cache (which makes POV-Ray's
-    // terminator pixels depend on the pixel order): from the point itself, no offset.
+    // terminator pixels depend on the pixel order): from the point itself, no offset. The
+    // shadow ray starts inside the interiors the eye ray was in, and interior fade applies to
+    // the stretches it travels inside them (ComputeShadowTexture).
     Ray ray{point, toLight};
+    InteriorStack interiors = eyeInteriors;
     double remaining = distance;
     for (int guard = 0; guard < 1000; ++guard) {
         ++counters.shadow;
@@ -226,6 +231,17 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
             return false;
         }
         colour *= Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
+        if (const Interior* in = p.interior) {
+            if (interiors.contains(in) && in->fadePower > 0.0 && std::abs(in->fadeDistance) > kEpsilon) {
+                if (in->fadePower >= 1000) {
+                    colour *= (-(1.0 - in->fadeColour) * (hit.depth / in->fadeDistance)).exp();
+                } else {
+                    double k = 1.0 + std::pow(hit.depth / in->fadeDistance, in->fadePower);
+                    colour *= in->fadeColour + (1.0 - in->fadeColour) / k;
+                }
+            }
+            if (!interiors.remove(in)) interiors.push(in);
+        }
         if ((colour.abs() < kEpsilon).all()) return false;
         remaining -= hit.depth;
         ray.origin = hit.point;

@@ -51,11 +51,11 @@ private:
     Rgb shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
               RayCounters& counters, std::vector<Hit>& scratch) const;
     Rgb lightContribution(const LightSource& light, const Vec3& point, const Vec3& normal, const Ray& eye,
-                          const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
+                          const InteriorStack& interiors, const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
                           std::vector<Hit>& scratch) const;
     // Attenuates `colour` by the objects between point and the light; false when fully blocked.
-    bool shadow(const Vec3& point, const Vec3& toLight, double distance, Rgb& colour, RayCounters& counters,
-                std::vector<Hit>& scratch) const;
+    bool shadow(const Vec3& point, const Vec3& toLight, double distance, const InteriorStack& eyeInteriors, Rgb& colour,
+                RayCounters& counters, std::vector<Hit>& scratch) const;
     Rgb reflect(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
                 const InteriorStack& interiors, RayCounters& counters, std::vector<Hit>& scratch) const;
     // Returns true on total internal reflection (its colour then is not filtered).

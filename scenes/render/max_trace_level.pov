@@ -1,0 +1,10 @@
+// max_trace_level 2: two facing mirrors; rays past the limit return black.
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 2 }
+camera { location <0, 1.5, -4> look_at <0, 1, 0> angle 60 }
+light_source { <0, 5, -3> color rgb 1 }
+background { color rgb <0.3, 0.5, 0.8> }
+plane { y, 0 pigment { checker color rgb 0.9 color rgb 0.2 } }
+plane { x, -2 pigment { color rgb 0.1 } finish { reflection 0.9 } }
+plane { -x, -2 pigment { color rgb 0.1 } finish { reflection 0.9 } }
+sphere { <0, 0.8, 1>, 0.8 pigment { color rgbf <1, 1, 1, 0.9> } interior { ior 1.5 } }

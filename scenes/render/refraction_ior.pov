@@ -1,0 +1,10 @@
+// Refraction through spheres and a box of different ior.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 2, -6> look_at <0, 0.6, 0> angle 50 }
+light_source { <-5, 8, -6> color rgb 1 }
+background { color rgb <0.3, 0.5, 0.8> }
+plane { y, 0 pigment { checker color rgb 0.9 color rgb 0.2 scale 0.5 } }
+sphere { <-1.6, 0.7, 0>, 0.7 pigment { color rgbf <1, 1, 1, 0.95> } interior { ior 1.33 } }
+sphere { <0, 0.7, 0>, 0.7 pigment { color rgbf <0.9, 1, 0.9, 0.95> } interior { ior 1.5 } }
+box { <1, 0, -0.5>, <2.2, 1.2, 0.5> rotate y*20 pigment { color rgbt <1, 0.9, 0.9, 0.9> } interior { ior 2.0 } }
