@@ -14,6 +14,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <unistd.h>
+
 namespace pencil::app {
 
 namespace {
@@ -96,10 +98,13 @@ int renderCommand(std::vector<std::string> args) {
     auto [hw, hh] = headerImageSize(text.str());
     render.width = width ? width : hw.value_or(320);
     render.height = height ? height : hh.value_or(240);
-    double bytes = static_cast<double>(render.width) * render.height * 3 * sizeof(float) * 2;
-    if (bytes > 16e9)
+    // Colour and error planes in float, plus the 8/16-bit copy the writer makes.
+    double bytes = static_cast<double>(render.width) * render.height * 3 * (2 * sizeof(float) + 2);
+    double physical = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+    if (physical > 0 && bytes > 0.75 * physical)
         throw UsageError{"an image of " + std::to_string(render.width) + "x" + std::to_string(render.height) + " needs " +
-                         std::to_string(static_cast<long long>(bytes / 1e9)) + " GB of memory; refusing"};
+                         std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB of memory, more than this " +
+                         "machine can give (" + std::to_string(static_cast<long long>(physical / (1 << 20))) + " MiB)"};
     parse.imageWidth = render.width;
     parse.imageHeight = render.height;
     Scene scene = parseScene(scenePath, parse);

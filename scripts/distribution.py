@@ -6,6 +6,10 @@
       and optionally write the list of scenes that parse with only supported features.
   distribution.py check --pencil BIN --list LIST
       parse every scene of the list; each must parse (used by the test suite).
+  distribution.py render --pencil BIN --list LIST [--size WxH]
+      render every scene of the list with pencil and with POV-Ray (16-bit linear, at the
+      scene's header size unless --size), compare, and report how many agree: at least
+      99.9 % of pixels within 4/65535.
 """
 import argparse
 import collections
@@ -93,6 +97,37 @@ def check(args):
     return 1 if failed else 0
 
 
+def render(args):
+    import json
+    import tempfile
+    with open(args.list) as f:
+        names = [l.strip() for l in f if l.strip() and not l.startswith("#")]
+    agree = 0
+    with tempfile.TemporaryDirectory(prefix="pencil-distribution-") as tmp:
+        for name in names:
+            scene = os.path.join(args.examples, name)
+            stem = name.replace("/", "_")[:-4]
+            ours, ref, report = (os.path.join(tmp, stem + s) for s in ("-ours.png", "-ref.png", ".json"))
+            size = ["-W", args.size.split("x")[0], "-H", args.size.split("x")[1]] if args.size else []
+            common = size + ["--bits", "16", "--linear", "--quiet"]
+            r1 = subprocess.run([args.pencil, "render", scene, "-o", ours] + common, capture_output=True, text=True)
+            r2 = subprocess.run([args.pencil, "reference", scene, "-o", ref] + common, capture_output=True, text=True)
+            if r1.returncode or r2.returncode:
+                print(f"FAIL {name}: render {r1.returncode} {r1.stderr.strip()[:200]} / reference {r2.returncode} "
+                      f"{r2.stderr.strip()[:200]}")
+                continue
+            subprocess.run([args.pencil, "compare", ours, ref, "--floor", str(4 / 65535), "--report", report,
+                            "--quiet"], capture_output=True)
+            with open(report) as f:
+                rep = json.load(f)
+            share = rep["pixels_within"] / rep["pixels"] if "pixels_within" in rep else rep.get("share_within", 0)
+            ok = share >= 0.999
+            agree += ok
+            print(f"{'PASS' if ok else 'FAIL'} {name}: {share * 100:.3f} % within, max diff {rep.get('max_diff')}")
+    print(f"{agree} of {len(names)} listed distribution scenes agree with POV-Ray (>= 99.9 % of pixels within 4/65535)")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -105,9 +140,14 @@ def main():
     c.add_argument("--pencil", required=True)
     c.add_argument("--examples", default=EXAMPLES)
     c.add_argument("--list", required=True)
+    rd = sub.add_parser("render")
+    rd.add_argument("--pencil", required=True)
+    rd.add_argument("--examples", default=EXAMPLES)
+    rd.add_argument("--list", required=True)
+    rd.add_argument("--size")
     args = ap.parse_args()
     args.pencil = os.path.abspath(args.pencil)
-    return scan(args) if args.command == "scan" else check(args)
+    return {"scan": scan, "check": check, "render": render}[args.command](args)
 
 
 if __name__ == "__main__":

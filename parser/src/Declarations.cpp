@@ -153,14 +153,37 @@ void Interpreter::directiveDeclare(const Token& d, bool local) {
     }
     Token eq = rawNext();
     if (!eq.is(Punct::Equal)) unexpected(eq, ("'=' after '#" + spelling(d) + " " + spelling(name) + "'").c_str());
+    // The target is chosen before the value is parsed, as POV-Ray does: the value may end a
+    // macro body ("#declare Param = object { ... } #end"), and after that the macro's table,
+    // where a by-reference parameter lives, is gone.
+    std::shared_ptr<Symbol> target;
+    if (local) {
+        auto it = scopes_.back().find(name.symbol);
+        if (it != scopes_.back().end()) target = it->second;
+    } else {
+        target = lookup(name.symbol);
+    }
+    const std::size_t depth = scopes_.size();
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
     else if (std::holds_alternative<Numeric>(v) && languageVersion_ >= 3.5)
         unexpected(lookahead(), ("';' to end the declaration of '" + spelling(name) +
                                  "' (floats, vectors and colours need one)").c_str());
-    declare(name.symbol, std::move(v), local, name);
+    if (target) {
+        target->value = std::move(v);
+    } else if (!local) {
+        declare(name.symbol, std::move(v), false, name);
+    } else if (scopes_.size() >= depth) {
+        // A new local in the table that was current when the directive began (if it still exists).
+        auto sym = std::make_shared<Symbol>();
+        sym->value = std::move(v);
+        sym->declaredAt = locationOf(name);
+        scopes_[depth - 1][name.symbol] = sym;
+        target = sym;
+    }
     if (deprecated) {
-        auto sym = lookup(name.symbol);
+        auto sym = target ? target : lookup(name.symbol);
+        if (!sym) return;
         sym->deprecated = true;
         sym->deprecatedOnce = once;
         sym->deprecatedMessage = deprecationMessage;
