@@ -55,3 +55,13 @@ add_test(NAME "render: scenes/render agree with POV-Ray 3.7"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render/run_render_golden.py --pencil $<TARGET_FILE:pencil>
                  --dir ${PROJECT_SOURCE_DIR}/scenes/render)
 set_tests_properties("render: scenes/render agree with POV-Ray 3.7" PROPERTIES LABELS render)
+
+# Independent oracles for the exact curvature of quadrics: CGAL's jet fitting and discrete
+# curvature on an OpenMesh tessellation. CGAL is slow to compile, so it stays in this target.
+add_executable(curvature_oracle_tests
+  unit/main.cpp
+  unit/CurvatureOracleTest.cpp
+)
+target_link_libraries(curvature_oracle_tests PRIVATE pencil_tracer CGAL::CGAL OpenMeshCore Catch2::Catch2)
+target_include_directories(curvature_oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/tracer/src)
+catch_discover_tests(curvature_oracle_tests TEST_PREFIX "oracle: " PROPERTIES LABELS oracle)

@@ -117,7 +117,7 @@ Value Interpreter::evaluateFunction(const FunctionDef& f, const std::vector<Nume
     const auto& toks = sources_.file(f.file).tokens;
     currentFunctionEnd_ = toks[f.end];
     currentFunctionEnd_.kind = TokenKind::EndOfInput;
-    frames_.push_back(Frame{Frame::FunctionBody, f.file, f.begin, f.end, {}, at, true, 0, scopes_.size()});
+    pushFrame(Frame{Frame::FunctionBody, f.file, f.begin, f.end, {}, at, true, 0, scopes_.depth()});
     Numeric result = parseNumeric();
     Token end = next();
     if (end.kind != TokenKind::EndOfInput) unexpected(end, "the end of the function body");

@@ -35,11 +35,8 @@ const char* typeName(const Value& v) {
 }
 
 std::shared_ptr<Symbol> Interpreter::lookup(std::uint32_t name) const {
-    for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it) {
-        auto f = it->find(name);
-        if (f != it->end()) return f->second;
-    }
-    return nullptr;
+    const std::shared_ptr<Symbol>* s = scopes_.find(name);
+    return s ? *s : nullptr;
 }
 
 std::shared_ptr<Symbol> Interpreter::lookupChecked(const Token& ident) {
@@ -104,16 +101,14 @@ const Value& Interpreter::arrayElement(const Token& name, const ArrayValue& a) {
 
 void Interpreter::declare(std::uint32_t name, Value value, bool local, const Token& at) {
     if (local) {
-        auto& scope = scopes_.back();
-        auto it = scope.find(name);
-        if (it != scope.end()) {
-            it->second->value = std::move(value);
+        if (const std::shared_ptr<Symbol>* existing = scopes_.findInCurrent(name)) {
+            (*existing)->value = std::move(value);
             return;
         }
         auto s = std::make_shared<Symbol>();
         s->value = std::move(value);
         s->declaredAt = locationOf(at);
-        scope.emplace(name, std::move(s));
+        scopes_.bindCurrent(name, std::move(s));
         return;
     }
     if (auto existing = lookup(name)) {
@@ -123,7 +118,7 @@ void Interpreter::declare(std::uint32_t name, Value value, bool local, const Tok
     auto s = std::make_shared<Symbol>();
     s->value = std::move(value);
     s->declaredAt = locationOf(at);
-    scopes_.front().emplace(name, std::move(s));
+    scopes_.bind(0, name, std::move(s));
 }
 
 void Interpreter::directiveDeclare(const Token& d, bool local) {
@@ -158,12 +153,11 @@ void Interpreter::directiveDeclare(const Token& d, bool local) {
     // where a by-reference parameter lives, is gone.
     std::shared_ptr<Symbol> target;
     if (local) {
-        auto it = scopes_.back().find(name.symbol);
-        if (it != scopes_.back().end()) target = it->second;
+        if (const std::shared_ptr<Symbol>* s = scopes_.findInCurrent(name.symbol)) target = *s;
     } else {
         target = lookup(name.symbol);
     }
-    const std::size_t depth = scopes_.size();
+    const std::size_t depth = scopes_.depth();
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
     else if (std::holds_alternative<Numeric>(v) && languageVersion_ >= 3.5)
@@ -173,12 +167,12 @@ void Interpreter::directiveDeclare(const Token& d, bool local) {
         target->value = std::move(v);
     } else if (!local) {
         declare(name.symbol, std::move(v), false, name);
-    } else if (scopes_.size() >= depth) {
+    } else if (scopes_.depth() >= depth) {
         // A new local in the table that was current when the directive began (if it still exists).
         auto sym = std::make_shared<Symbol>();
         sym->value = std::move(v);
         sym->declaredAt = locationOf(name);
-        scopes_[depth - 1][name.symbol] = sym;
+        scopes_.bind(depth - 1, name.symbol, sym);
         target = sym;
     }
     if (deprecated) {
@@ -490,9 +484,9 @@ void Interpreter::includeFile(const Token& d) {
         lexFailure(e);
     }
     const SourceFile& f = sources_.file(index);
-    Frame fr{Frame::File, index, 0, f.tokens.size() - 1, {}, d, true, 0, scopes_.size()};
-    scopes_.emplace_back(); // include files have their own #local table
-    frames_.push_back(fr);
+    Frame fr{Frame::File, index, 0, f.tokens.size() - 1, {}, d, true, 0, scopes_.depth()};
+    scopes_.push(); // include files have their own #local table
+    pushFrame(fr);
     ++includeDepth_;
 }
 
@@ -513,6 +507,7 @@ void Interpreter::directiveMessage(const Token& d) {
     if (d.keyword == kw_debug) {
         messages() << text;
         messages().flush();
+        if (!text.empty()) debugLineOpen_ = text.back() != '\n';
     } else if (d.keyword == kw_warning) {
         warning(d, text);
     } else {

@@ -98,6 +98,7 @@ void Interpreter::error(const Token& at, const std::string& message) {
         else
             chain += "  in function called from " + from.str() + "\n";
     }
+    endDebugLine();
     throw ParseError(where, message, formatAt(sources_, where, at.file, "error", message, chain));
 }
 
@@ -105,6 +106,7 @@ void Interpreter::error(const SourceLocation& at, const std::string& message) {
     std::uint32_t file = ~0u;
     for (std::uint32_t i = 0; i < sources_.size(); ++i)
         if (sources_.file(i).internedName == at.file) file = i;
+    endDebugLine();
     throw ParseError(at, message, formatAt(sources_, at, file, "error", message, ""));
 }
 
@@ -112,12 +114,14 @@ void Interpreter::warning(const Token& at, const std::string& message) {
     SourceLocation where = locationOf(at);
     std::string key = where.str() + message;
     if (!warningsShown_.insert(key).second) return;
+    endDebugLine();
     messages() << formatAt(sources_, where, at.file, "warning", message, "");
 }
 
 void Interpreter::warning(const SourceLocation& at, const std::string& message) {
     std::string key = at.str() + message;
     if (!warningsShown_.insert(key).second) return;
+    endDebugLine();
     messages() << at.str() << ": warning: " << message << "\n";
 }
 
@@ -145,7 +149,7 @@ void Interpreter::unsupported(const Token& at, const std::string& feature) {
 }
 
 void Interpreter::lexFailure(const LexError& e) {
-    if (e.file == ~0u) throw ParseError({}, e.message, "error: " + e.message + "\n");
+    if (e.file == ~0u) throw ParseError({}, e.message, e.message + "\n");
     Token t;
     t.file = e.file;
     t.line = e.line;
@@ -169,14 +173,16 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
 
 std::string Interpreter::suggestIdentifier(const std::string& name, bool keywords) const {
     std::string best;
+    if (name.size() > 64) return best; // nobody misspells a name that long; keep this cheap
     std::size_t bestDistance = std::max<std::size_t>(1, name.size() / 3) + 1;
     auto consider = [&](const std::string& candidate) {
         if (candidate == name) return;
+        std::size_t gap = candidate.size() > name.size() ? candidate.size() - name.size() : name.size() - candidate.size();
+        if (gap >= bestDistance) return; // the edit distance is at least the length difference
         std::size_t d = editDistance(name, candidate);
         if (d < bestDistance) bestDistance = d, best = candidate;
     };
-    for (const auto& scope : scopes_)
-        for (const auto& [id, sym] : scope) consider(interner_.name(id));
+    scopes_.forEachName([&](std::uint32_t id) { consider(interner_.name(id)); });
     if (keywords)
         for (int k = 0; k < kw_unsupported; ++k) consider(std::string(keywordName(static_cast<Keyword>(k))));
     return best;

@@ -3,6 +3,7 @@
 // executed inside the token fetch, as POV-Ray does, so they may appear anywhere between tokens;
 // but loops and macro calls jump within the cached token vectors instead of re-reading text.
 #include "SourceCache.h"
+#include "SymbolTable.h"
 #include "Value.h"
 
 #include "pencil/parser/Parser.h"
@@ -24,7 +25,7 @@ public:
     // ---- token stream (TokenStream.cpp) ----
     Token next();                  // the next token after executing directives and expanding macros
     void unget(const Token& t);    // push back a token obtained from next()
-    Token lookahead();             // what next() would return, without running side effects
+    const Token& lookahead();      // what next() would return, without running side effects
     bool accept(Punct p);          // consume p if it comes next
     bool acceptKeyword(Keyword k); // consume k if it comes next
     Token expect(Punct p, const char* context);
@@ -140,8 +141,12 @@ private:
         bool hasCallSite = false;
         std::uint32_t macroName = 0;
         std::size_t scopeDepth;   // symbol scopes to drop when the frame ends
+        const Token* toks = nullptr; // the file's token vector (stable once loaded)
     };
-    using Scope = std::unordered_map<std::uint32_t, std::shared_ptr<Symbol>>;
+    void pushFrame(const Frame& f) {
+        frames_.push_back(f);
+        frames_.back().toks = sources_.file(f.file).tokens.data();
+    }
 
     const Token& rawAt(std::size_t ahead = 0) const; // raw token in the current frame
     Token rawNext();
@@ -187,10 +192,15 @@ private:
     SourceCache sources_;
     std::vector<Frame> frames_;
     std::vector<Token> pushback_;
-    std::vector<Scope> scopes_;
+    SymbolTable scopes_;
     std::set<std::string> warningsShown_;
     int macroDepth_ = 0;
     int nesting_ = 0;
+    bool debugLineOpen_ = false; // #debug text without a final newline: messages start a new line
+    void endDebugLine() {
+        if (debugLineOpen_) *messages_ << '\n';
+        debugLineOpen_ = false;
+    }
     std::size_t arrayElements_ = 0;
     std::uint64_t iterations_ = 0;
     std::size_t objectsFrozen_ = 0;

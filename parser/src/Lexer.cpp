@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -328,8 +330,10 @@ std::uint32_t SourceCache::loadText(std::string text, const std::string& display
 std::uint32_t SourceCache::load(const std::string& path, const std::string& displayName) {
     auto it = byPath_.find(path);
     if (it != byPath_.end()) return it->second;
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw LexError{~0u, 0, 0, path + ": error: is a folder, not a scene file"};
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw LexError{~0u, 0, 0, "cannot open '" + path + "'"};
+    if (!in) throw LexError{~0u, 0, 0, path + ": error: cannot open the file (" + std::strerror(errno) + ")"};
     std::ostringstream ss;
     ss << in.rdbuf();
     return loadText(ss.str(), displayName, path);

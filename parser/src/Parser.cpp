@@ -49,7 +49,7 @@ void readHeaderSize(const std::string& text, Scene& scene) {
 
 Scene Interpreter::run(std::uint32_t mainFile) {
     auto start = std::chrono::steady_clock::now();
-    scopes_.emplace_back(); // the global table; the main file writes #local here too
+    scopes_.push(); // the global table; the main file writes #local here too
     Token at;
     at.file = mainFile;
     at.line = 1;
@@ -70,7 +70,7 @@ Scene Interpreter::run(std::uint32_t mainFile) {
         declare(interner_.intern(name), std::move(v), false, at);
     }
     const SourceFile& f = sources_.file(mainFile);
-    frames_.push_back(Frame{Frame::File, mainFile, 0, f.tokens.size() - 1, {}, Token{}, false, 0, 1});
+    pushFrame(Frame{Frame::File, mainFile, 0, f.tokens.size() - 1, {}, Token{}, false, 0, 1});
     scene_.sourceFile = f.displayName;
     readHeaderSize(f.text, scene_);
     for (;;) {
@@ -129,7 +129,13 @@ Scene runParser(const ParseOptions& options, const std::function<std::uint32_t(s
     auto body = [](void* p) -> void* {
         auto* j = static_cast<Job*>(p);
         try {
-            j->scene = runParserHere(*j->options, *j->load, std::size_t(400) << 20);
+#if defined(__SANITIZE_ADDRESS__)
+            // AddressSanitizer mishandles exceptions thrown far down a very deep stack.
+            const std::size_t budget = std::size_t(48) << 20;
+#else
+            const std::size_t budget = std::size_t(400) << 20;
+#endif
+            j->scene = runParserHere(*j->options, *j->load, budget);
         } catch (...) {
             j->error = std::current_exception();
         }

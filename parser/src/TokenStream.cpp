@@ -22,7 +22,7 @@ bool Interpreter::frameEnded() {
     if (f.pos < f.end) return false;
     if (f.kind != Frame::File || frames_.size() == 1) return false;
     if (!f.blocks.empty()) error(f.blocks.back().where, "missing #end for this directive before the end of the file");
-    scopes_.resize(f.scopeDepth);
+    scopes_.popTo(f.scopeDepth);
     frames_.pop_back();
     --includeDepth_;
     return true;
@@ -31,7 +31,7 @@ bool Interpreter::frameEnded() {
 Token Interpreter::rawNext() {
     for (;;) {
         Frame& f = frames_.back();
-        if (f.pos < f.end) return sources_.file(f.file).tokens[f.pos++];
+        if (f.pos < f.end) return f.toks[f.pos++];
         if (frameEnded()) continue;
         if (f.kind == Frame::File && !f.blocks.empty())
             error(f.blocks.back().where, "missing #end for this directive before the end of the file");
@@ -92,7 +92,7 @@ bool Interpreter::isSafeInLookahead(const Token& d) const {
     }
 }
 
-Token Interpreter::lookahead() {
+const Token& Interpreter::lookahead() {
     for (;;) {
         if (!pushback_.empty()) return pushback_.back();
         Frame& f = frames_.back();
@@ -103,7 +103,7 @@ Token Interpreter::lookahead() {
             }
             return rawAt(0);
         }
-        const Token& t = sources_.file(f.file).tokens[f.pos];
+        const Token& t = f.toks[f.pos];
         if (t.kind == TokenKind::Directive && isSafeInLookahead(t)) {
             Token d = t;
             ++f.pos;
@@ -169,8 +169,7 @@ void Interpreter::runDirective(const Token& d) {
     case kw_undef: {
         Token name = rawNext();
         if (name.kind != TokenKind::Identifier) unexpected(name, "an identifier after #undef");
-        for (auto it = scopes_.rbegin(); it != scopes_.rend(); ++it)
-            if (it->erase(name.symbol)) return;
+        if (scopes_.unbindInnermost(name.symbol)) return;
         warning(name, "#undef of '" + spelling(name) + "', which is not declared");
         return;
     }
@@ -217,7 +216,7 @@ void Interpreter::runDirective(const Token& d) {
         for (;;) {
             Frame& f = frames_.back();
             if (f.blocks.empty() && f.kind == Frame::Macro) { // #break returns from a macro
-                scopes_.resize(f.scopeDepth);
+                scopes_.popTo(f.scopeDepth);
                 frames_.pop_back();
                 --macroDepth_;
                 return;
@@ -439,7 +438,7 @@ void Interpreter::directiveEnd(const Token& d) {
     Frame& f = frames_.back();
     if (f.blocks.empty()) {
         if (f.kind == Frame::Macro) {
-            scopes_.resize(f.scopeDepth);
+            scopes_.popTo(f.scopeDepth);
             frames_.pop_back();
             --macroDepth_;
             return;
@@ -551,11 +550,11 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
     if (macroDepth_ + 1 > options_.maxMacroDepth)
         error(name, "macro calls nested deeper than " + std::to_string(options_.maxMacroDepth) +
                         " (runaway recursion?)");
-    Frame fr{Frame::Macro, m.file, m.bodyBegin, m.bodyEnd + 1, {}, name, true, name.symbol, scopes_.size()};
-    scopes_.emplace_back();
+    Frame fr{Frame::Macro, m.file, m.bodyBegin, m.bodyEnd + 1, {}, name, true, name.symbol, scopes_.depth()};
+    scopes_.push();
     for (std::size_t i = 0; i < m.params.size(); ++i)
-        if (i < args.size() && args[i]) scopes_.back()[m.params[i]] = args[i];
-    frames_.push_back(fr);
+        if (i < args.size() && args[i]) scopes_.bindCurrent(m.params[i], args[i]);
+    pushFrame(fr);
     ++macroDepth_;
 }
 
