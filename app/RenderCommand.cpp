@@ -8,7 +8,9 @@
 #include "pencil/parser/Parser.h"
 #include "pencil/tracer/Render.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -47,8 +49,11 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
 
 } // namespace
 
+int renderFrame(const std::string& scenePath, const std::string& output, const std::string& ext, ParseOptions parse,
+                RenderOptions render, int width, int height, int bits, bool linear, bool quiet, bool printStats,
+                const std::string& statsJson);
+
 int renderCommand(std::vector<std::string> args) {
-    using Clock = std::chrono::steady_clock;
     ParseOptions parse;
     takeParseOptions(args, parse);
     RenderOptions render;
@@ -66,8 +71,28 @@ int renderCommand(std::vector<std::string> args) {
     bool linear = takeFlag(args, "--linear");
     bool printStats = takeFlag(args, "--stats");
     bool quiet = takeFlag(args, "--quiet");
+    // Animation, as POV-Ray: +KFIn/+KFFn frames, +KIf/+KFf clock range, +SFn/+EFn a subset.
+    int initialFrame = 1, finalFrame = 1, subsetStart = 0, subsetEnd = 0;
+    double initialClock = 0.0, finalClock = 1.0;
+    auto number = [](const std::string& v, const std::string& what) {
+        char* end = nullptr;
+        double d = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end || !std::isfinite(d)) throw UsageError{what + " needs a number, got '" + v + "'"};
+        return d;
+    };
+    auto frame = [&](const std::string& v, const std::string& what) {
+        double d = number(v, what);
+        if (d < 0 || d > 1e7 || d != std::floor(d)) throw UsageError{what + " needs a frame number, got '" + v + "'"};
+        return static_cast<int>(d);
+    };
     for (const auto& a : args) {
-        if (a.rfind("+O", 0) == 0 && a.size() > 2) output = a.substr(2);
+        if (a.rfind("+KFI", 0) == 0 && a.size() > 4) initialFrame = frame(a.substr(4), "+KFI");
+        else if (a.rfind("+KFF", 0) == 0 && a.size() > 4) finalFrame = frame(a.substr(4), "+KFF");
+        else if (a.rfind("+KI", 0) == 0 && a.size() > 3) initialClock = number(a.substr(3), "+KI");
+        else if (a.rfind("+KF", 0) == 0 && a.size() > 3) finalClock = number(a.substr(3), "+KF");
+        else if (a.rfind("+SF", 0) == 0 && a.size() > 3) subsetStart = frame(a.substr(3), "+SF");
+        else if (a.rfind("+EF", 0) == 0 && a.size() > 3) subsetEnd = frame(a.substr(3), "+EF");
+        else if (a.rfind("+O", 0) == 0 && a.size() > 2) output = a.substr(2);
         else if (a.rfind("+I", 0) == 0 && a.size() > 2) scenePath = a.substr(2);
         else if (a.rfind("+W", 0) == 0 && a.size() > 2 && a[2] != 'T') width = size(a.substr(2), "+W");
         else if (a.rfind("+WT", 0) == 0 && a.size() > 3) render.threads = size(a.substr(3), "+WT");
@@ -87,6 +112,41 @@ int renderCommand(std::vector<std::string> args) {
     if (!std::filesystem::is_directory(dir, ec)) throw UsageError{"the output folder '" + dir.string() + "' does not exist"};
     if (::access(dir.c_str(), W_OK) != 0) throw UsageError{"the output folder '" + dir.string() + "' is not writable"};
 
+    if (finalFrame < initialFrame) throw UsageError{"+KFF must not be smaller than +KFI"};
+    const bool animated = finalFrame > initialFrame;
+    int first = std::max(initialFrame, subsetStart ? subsetStart : initialFrame);
+    int last = std::min(finalFrame, subsetEnd ? subsetEnd : finalFrame);
+    if (animated && first > last) throw UsageError{"the frame subset +SF/+EF lies outside +KFI..+KFF"};
+    const std::string baseOutput = output;
+    for (int frameNo = animated ? first : 0; frameNo <= (animated ? last : 0); ++frameNo) {
+        if (animated) {
+            // clock runs from +KI at the first frame to +KF at the last; names get the frame
+            // number padded to the digits of the last frame (anim.png -> anim001.png).
+            double delta = (finalClock - initialClock) / (finalFrame - initialFrame);
+            parse.clock = initialClock + delta * (frameNo - initialFrame);
+            parse.clockOn = true;
+            parse.clockDelta = delta;
+            parse.initialClock = initialClock;
+            parse.finalClock = finalClock;
+            parse.frameNumber = frameNo;
+            parse.initialFrame = initialFrame;
+            parse.finalFrame = finalFrame;
+            std::filesystem::path b(baseOutput);
+            std::string digits = std::to_string(finalFrame), n = std::to_string(frameNo);
+            n = std::string(digits.size() > n.size() ? digits.size() - n.size() : 0, '0') + n;
+            output = (b.parent_path() / (b.stem().string() + n + b.extension().string())).string();
+        }
+        int rc = renderFrame(scenePath, output, ext, parse, render, width, height, bits, linear, quiet, printStats,
+                             statsJson);
+        if (rc != 0) return rc;
+    }
+    return 0;
+}
+
+int renderFrame(const std::string& scenePath, const std::string& output, const std::string& ext, ParseOptions parse,
+                RenderOptions render, int width, int height, int bits, bool linear, bool quiet, bool printStats,
+                const std::string& statsJson) {
+    using Clock = std::chrono::steady_clock;
     auto t0 = Clock::now();
     std::ostringstream sink;
     if (quiet) parse.messages = &sink;

@@ -10,7 +10,7 @@ PACKAGES=(
   libopenmesh-dev libopenexr-dev libimath-dev libpng-dev
   libtbb-dev catch2
   povray povray-includes povray-examples
-  python3 python3-matplotlib python3-numpy
+  python3 python3-matplotlib python3-numpy parallel
 )
 
 missing=()

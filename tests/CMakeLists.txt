@@ -65,3 +65,7 @@ add_executable(curvature_oracle_tests
 target_link_libraries(curvature_oracle_tests PRIVATE pencil_tracer CGAL::CGAL OpenMeshCore Catch2::Catch2)
 target_include_directories(curvature_oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/tracer/src)
 catch_discover_tests(curvature_oracle_tests TEST_PREFIX "oracle: " PROPERTIES LABELS oracle)
+
+add_test(NAME "animation: frames match POV-Ray and split jobs are bit-identical"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_animation.py --pencil $<TARGET_FILE:pencil>)
+set_tests_properties("animation: frames match POV-Ray and split jobs are bit-identical" PROPERTIES LABELS animation)

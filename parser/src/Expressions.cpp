@@ -263,7 +263,7 @@ Numeric ExpressionParser::primary() {
         case kw_no:
         case kw_off: return Numeric::scalar(0);
         case kw_clock: return Numeric::scalar(in_.options().clock);
-        case kw_clock_on: return Numeric::scalar(0.0);
+        case kw_clock_on: return Numeric::scalar(in_.options().clockOn ? 1.0 : 0.0);
         case kw_now: {
             // Days since 2000-01-01 00:00 UTC.
             double seconds = static_cast<double>(std::time(nullptr)) - 946684800.0;

@@ -55,8 +55,11 @@ Scene Interpreter::run(std::uint32_t mainFile) {
     at.line = 1;
     at.column = 1;
     // Identifiers POV-Ray's front end declares before parsing (a still render: no animation).
-    for (const char* name : {"clock_delta", "initial_clock", "final_clock", "initial_frame", "final_frame", "frame_number"})
-        declare(interner_.intern(name), Numeric::scalar(0.0), false, at);
+    const std::pair<const char*, double> frontEnd[] = {
+        {"clock_delta", options_.clockDelta},   {"initial_clock", options_.initialClock},
+        {"final_clock", options_.finalClock},   {"initial_frame", options_.initialFrame},
+        {"final_frame", options_.finalFrame},   {"frame_number", options_.frameNumber}};
+    for (const auto& [name, value] : frontEnd) declare(interner_.intern(name), Numeric::scalar(value), false, at);
     declare(interner_.intern("image_width"), Numeric::scalar(options_.imageWidth), false, at);
     declare(interner_.intern("image_height"), Numeric::scalar(options_.imageHeight), false, at);
     declare(interner_.intern("input_file_name"), sources_.file(mainFile).displayName, false, at);

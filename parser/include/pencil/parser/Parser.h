@@ -24,7 +24,11 @@ struct ParseOptions {
     int maxMacroDepth = 1000;
     int maxIncludeDepth = 64;
     int imageWidth = 320, imageHeight = 240; // image_width / image_height
+    // Animation (POV-Ray's +KFI/+KFF/+KI/+KF): what clock and the frame identifiers read.
     double clock = 0.0;
+    bool clockOn = false;
+    double clockDelta = 0.0, initialClock = 0.0, finalClock = 0.0;
+    int frameNumber = 0, initialFrame = 0, finalFrame = 0;
     std::ostream* messages = nullptr; // #debug, warnings; stderr when null
 };
 
