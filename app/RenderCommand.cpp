@@ -9,6 +9,8 @@
 #include "pencil/tracer/Render.h"
 
 #include <algorithm>
+#include <array>
+#include <sstream>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -52,6 +54,19 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
 int renderFrame(const std::string& scenePath, const std::string& output, const std::string& ext, ParseOptions parse,
                 RenderOptions render, int width, int height, int bits, bool linear, bool quiet, bool printStats,
                 const std::string& statsJson);
+std::array<std::string, 4> regionSpec;
+
+// One bound of a region: a 1-based pixel number, or a fraction of the size ("0.5").
+int regionBound(const std::string& v, int size, bool end) {
+    if (v.empty()) return end ? size : 0;
+    char* e = nullptr;
+    double d = std::strtod(v.c_str(), &e);
+    if (*e || !std::isfinite(d) || d < 0) throw UsageError{"bad region bound '" + v + "'"};
+    int pixel = (v.find('.') != std::string::npos && d <= 1.0) ? static_cast<int>(std::lround(d * size))
+                                                              : static_cast<int>(d) - (end ? 0 : 1);
+    if (!end && v.find('.') != std::string::npos && d <= 1.0) pixel = static_cast<int>(std::floor(d * size));
+    return std::clamp(pixel, 0, size);
+}
 
 int renderCommand(std::vector<std::string> args) {
     ParseOptions parse;
@@ -71,6 +86,15 @@ int renderCommand(std::vector<std::string> args) {
     bool linear = takeFlag(args, "--linear");
     bool printStats = takeFlag(args, "--stats");
     bool quiet = takeFlag(args, "--quiet");
+    // A part of the image, as POV-Ray's +SC/+SR/+EC/+ER (first/last column/row, 1-based and
+    // inclusive, or fractions of the size when written with a point and at most 1), or
+    // --region X0,Y0,X1,Y1 in the same terms.
+    std::string region[4];
+    if (auto v = takeValue(args, "--region")) {
+        std::stringstream ss(*v);
+        for (int i = 0; i < 4; ++i)
+            if (!std::getline(ss, region[i], ',')) throw UsageError{"--region needs X0,Y0,X1,Y1, got '" + *v + "'"};
+    }
     // Animation, as POV-Ray: +KFIn/+KFFn frames, +KIf/+KFf clock range, +SFn/+EFn a subset.
     int initialFrame = 1, finalFrame = 1, subsetStart = 0, subsetEnd = 0;
     double initialClock = 0.0, finalClock = 1.0;
@@ -92,6 +116,10 @@ int renderCommand(std::vector<std::string> args) {
         else if (a.rfind("+KF", 0) == 0 && a.size() > 3) finalClock = number(a.substr(3), "+KF");
         else if (a.rfind("+SF", 0) == 0 && a.size() > 3) subsetStart = frame(a.substr(3), "+SF");
         else if (a.rfind("+EF", 0) == 0 && a.size() > 3) subsetEnd = frame(a.substr(3), "+EF");
+        else if (a.rfind("+SC", 0) == 0 && a.size() > 3) region[0] = a.substr(3);
+        else if (a.rfind("+SR", 0) == 0 && a.size() > 3) region[1] = a.substr(3);
+        else if (a.rfind("+EC", 0) == 0 && a.size() > 3) region[2] = a.substr(3);
+        else if (a.rfind("+ER", 0) == 0 && a.size() > 3) region[3] = a.substr(3);
         else if (a.rfind("+O", 0) == 0 && a.size() > 2) output = a.substr(2);
         else if (a.rfind("+I", 0) == 0 && a.size() > 2) scenePath = a.substr(2);
         else if (a.rfind("+W", 0) == 0 && a.size() > 2 && a[2] != 'T') width = size(a.substr(2), "+W");
@@ -118,6 +146,7 @@ int renderCommand(std::vector<std::string> args) {
     int last = std::min(finalFrame, subsetEnd ? subsetEnd : finalFrame);
     if (animated && first > last) throw UsageError{"the frame subset +SF/+EF lies outside +KFI..+KFF"};
     const std::string baseOutput = output;
+    regionSpec = {region[0], region[1], region[2], region[3]};
     for (int frameNo = animated ? first : 0; frameNo <= (animated ? last : 0); ++frameNo) {
         if (animated) {
             // clock runs from +KI at the first frame to +KF at the last; names get the frame
@@ -167,6 +196,11 @@ int renderFrame(const std::string& scenePath, const std::string& output, const s
                          "machine can give (" + std::to_string(static_cast<long long>(physical / (1 << 20))) + " MiB)"};
     parse.imageWidth = render.width;
     parse.imageHeight = render.height;
+    render.x0 = regionBound(regionSpec[0], render.width, false);
+    render.y0 = regionBound(regionSpec[1], render.height, false);
+    render.x1 = regionBound(regionSpec[2], render.width, true);
+    render.y1 = regionBound(regionSpec[3], render.height, true);
+    if (render.x0 >= render.x1 || render.y0 >= render.y1) throw UsageError{"the region is empty"};
     Scene scene = parseScene(scenePath, parse);
     auto t1 = Clock::now();
 

@@ -9,6 +9,7 @@ namespace pencil::app {
 int parseCommand(std::vector<std::string> args);
 int referenceCommand(std::vector<std::string> args);
 int renderCommand(std::vector<std::string> args);
+int assembleCommand(std::vector<std::string> args);
 int compareCommand(std::vector<std::string> args);
 }
 
@@ -20,7 +21,10 @@ const char* kUsage =
     "        read a POV-Ray 3.7 scene; print a summary, or the scene as JSON\n"
     "  render SCENE -o OUT.png|OUT.exr [-W W] [-H H] [--mode exact] [--threads N] [--bits 16] [--linear]\n"
     "         [-I DIR] [-D NAME=VALUE] [--stats] [--stats-json FILE] [--quiet]\n"
-    "        render SCENE the way POV-Ray 3.7 does (one ray per pixel)\n"
+    "        render SCENE the way POV-Ray 3.7 does (one ray per pixel); +KFI/+KFF/+KI/+KF animate,\n"
+    "        --region X0,Y0,X1,Y1 or +SC/+SR/+EC/+ER render a part\n"
+    "  assemble OUT PART...\n"
+    "        add up parts rendered with --region into the whole image\n"
     "  reference SCENE -o REF.png [-W W] [-H H] [--bits 8|16] [--linear] [-I DIR] [-D NAME=VALUE]\n"
     "        render SCENE with the real POV-Ray 3.7, deterministically (cached)\n"
     "  compare OURS REF [--tolerance T] [--floor F] [--report FILE.json] [--heatmap FILE.png]\n"
@@ -39,6 +43,7 @@ int main(int argc, char** argv) {
         if (command == "parse") return pencil::app::parseCommand(args);
         if (command == "reference") return pencil::app::referenceCommand(args);
         if (command == "render") return pencil::app::renderCommand(args);
+        if (command == "assemble") return pencil::app::assembleCommand(args);
         if (command == "compare") return pencil::app::compareCommand(args);
         std::cerr << "pencil: unknown command '" << command << "'\n" << kUsage;
         return 2;

@@ -69,3 +69,7 @@ catch_discover_tests(curvature_oracle_tests TEST_PREFIX "oracle: " PROPERTIES LA
 add_test(NAME "animation: frames match POV-Ray and split jobs are bit-identical"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_animation.py --pencil $<TARGET_FILE:pencil>)
 set_tests_properties("animation: frames match POV-Ray and split jobs are bit-identical" PROPERTIES LABELS animation)
+
+add_test(NAME "regions: parts rendered separately assemble bit-identically"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_regions.py --pencil $<TARGET_FILE:pencil>)
+set_tests_properties("regions: parts rendered separately assemble bit-identically" PROPERTIES LABELS regions)

@@ -79,12 +79,15 @@ Framebuffer renderExact(const Scene& scene, const RenderOptions& options, Render
     tbb::enumerable_thread_specific<std::vector<exact::Hit>> scratch;
     std::atomic<std::uint64_t> nonFinite{0};
 
+    const int rx0 = std::max(0, options.x0), ry0 = std::max(0, options.y0);
+    const int rx1 = options.x1 < 0 ? fb.width : std::min(fb.width, options.x1);
+    const int ry1 = options.y1 < 0 ? fb.height : std::min(fb.height, options.y1);
     tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
         exact::RayCounters& c = counters.local();
         std::vector<exact::Hit>& s = scratch.local();
         int tx = tile % tilesX, ty = tile / tilesX;
-        for (int py = ty * kTile; py < std::min(fb.height, (ty + 1) * kTile); ++py) {
-            for (int px = tx * kTile; px < std::min(fb.width, (tx + 1) * kTile); ++px) {
+        for (int py = std::max(ry0, ty * kTile); py < std::min(ry1, (ty + 1) * kTile); ++py) {
+            for (int px = std::max(rx0, tx * kTile); px < std::min(rx1, (tx + 1) * kTile); ++px) {
                 double x0 = (px + 0.5) / fb.width - 0.5;
                 double y0 = 0.5 - (py + 0.5) / fb.height;
                 exact::Ray ray{cam.position, (cam.direction + x0 * cam.right + y0 * cam.up).normalized()};

@@ -13,6 +13,9 @@ struct RenderOptions {
     int width = 320, height = 240;
     int threads = 0;      // 0: all cores
     bool progress = false; // a progress bar on stderr
+    // Only pixels in [x0, x1) x [y0, y1) are traced; the others stay 0 (a part of the image for
+    // one job of a distributed render; parts add up to the whole).
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1; // -1: to the edge
 };
 
 struct RenderStats {
