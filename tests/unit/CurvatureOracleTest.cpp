@@ -45,6 +45,13 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Jet fitting on exact samples within a radius r = kJetRadius * L (L: the length scale of the
+// surface there, about its smallest radius of curvature): a degree-4 jet leaves out the
+// fifth-order terms, which move the fitted second-order coefficients by O(r^3 / L^4), so the
+// curvatures are good to about (r/L)^3 / L = 1e-6 / L. (Measured: below 1e-8 / L.)
+constexpr double kJetRadius = 0.01;
+double jetTolerance(double scale) { return kJetRadius * kJetRadius * kJetRadius / scale; }
+
 // ---------------------------------------------------------------------------------------------
 // Surfaces and points on them
 
@@ -300,7 +307,6 @@ double cotangent(const Vec3& u, const Vec3& v) { return u.dot(v) / u.cross(v).no
 Discrete discreteCurvature(const Mesh& mesh, Mesh::VertexHandle v) {
     REQUIRE(!mesh.is_boundary(v));
     REQUIRE(mesh.valence(v) == 6);
-    Vec3 xi = toEigen(mesh.point(v));
     double angleSum = 0, area = 0;
     Vec3 laplace = Vec3::Zero(), normal = Vec3::Zero();
     for (Mesh::FaceHandle fh : mesh.vf_range(v)) {
@@ -333,7 +339,6 @@ Discrete discreteCurvature(const Mesh& mesh, Mesh::VertexHandle v) {
     d.gaussian = (2.0 * kPi - angleSum) / area;
     Vec3 meanNormal = laplace / (2.0 * area); // = 2 H n
     d.mean = 0.5 * meanNormal.dot(d.normal);
-    (void)xi;
     return d;
 }
 
@@ -379,14 +384,15 @@ TEST_CASE("curvature of quadrics agrees with CGAL's Monge jet fitting", "[curvat
             // curvatureMatrix with the ray along +n gives W itself (w.r.t. n = g/|g|).
             Mat2 w = curvatureMatrix(c.q, x, f.t1, f.t2, f.n);
             Curvature ours = fromMatrix(w, f.t1, f.t2);
-            // Degree-4 jets on exact samples within radius r: the neglected fifth-order terms
-            // move the fitted second-order coefficients by O(r^3 / L^4), i.e. about
-            // (r/L)^3 / L = 1e-6 / L for r = 0.01 L, L the scale of the surface there.
-            double r = 0.01 * c.scale;
-            Curvature jet = jetFit(c.q, x, f.n, r, seed++);
-            double tol = 2e-4 / c.scale;
+            Curvature jet = jetFit(c.q, x, f.n, kJetRadius * c.scale, seed++);
+            double tol = jetTolerance(c.scale);
             INFO("ours k = " << ours.kMin << ", " << ours.kMax << "; jet k = " << jet.kMin << ", " << jet.kMax);
             requireSame(ours, jet, f.t1, f.t2, tol);
+            if (c.name.find("cylinder") != std::string::npos) {
+                // One principal curvature vanishes (along the rulings), in both.
+                CHECK(std::min(std::abs(ours.kMin), std::abs(ours.kMax)) < 1e-12 / c.scale);
+                CHECK(std::min(std::abs(jet.kMin), std::abs(jet.kMax)) < tol);
+            }
             // The result does not depend on the tangent basis (another spin, other handedness).
             Frame g = frameAt(c.q, x, 1.9 + 0.3 * ip);
             Curvature again = fromMatrix(curvatureMatrix(c.q, x, g.t2, g.t1, f.n), g.t2, g.t1);
@@ -416,8 +422,8 @@ TEST_CASE("ray-oriented curvature matrices of interfaces agree with CGAL", "[cur
                 REQUIRE(std::abs(i.t2.dot(i.normal)) < 1e-12);
                 REQUIRE(std::abs(i.t1.dot(i.t2)) < 1e-12);
                 Curvature ours = fromMatrix(i.Q, i.t1, i.t2);
-                Curvature jet = jetFit(c.q, x, i.normal, 0.01 * c.scale, seed++);
-                requireSame(ours, jet, i.t1, i.t2, 2e-4 / c.scale);
+                Curvature jet = jetFit(c.q, x, i.normal, kJetRadius * c.scale, seed++);
+                requireSame(ours, jet, i.t1, i.t2, jetTolerance(c.scale));
             }
         }
     }
@@ -442,9 +448,9 @@ TEST_CASE("sphere sign convention: Q = -I/R when the centre of curvature is on t
             Interface outI = makeInterface(q, x, (out + s * side).normalized(), 1.5, 1.0, false);
             CHECK((outI.Q - Mat2::Identity() / radius).cwiseAbs().maxCoeff() < 1e-12);
             // And the independent estimate agrees on the sign w.r.t. the ray's N.
-            Curvature jetIn = jetFit(q, x, in.normal, 0.01 * radius, seed++);
-            Curvature jetOut = jetFit(q, x, outI.normal, 0.01 * radius, seed++);
-            double tol = 2e-4 / radius;
+            Curvature jetIn = jetFit(q, x, in.normal, kJetRadius * radius, seed++);
+            Curvature jetOut = jetFit(q, x, outI.normal, kJetRadius * radius, seed++);
+            double tol = jetTolerance(radius);
             CHECK(jetIn.kMin == Approx(-1.0 / radius).margin(tol));
             CHECK(jetIn.kMax == Approx(-1.0 / radius).margin(tol));
             CHECK(jetOut.kMin == Approx(1.0 / radius).margin(tol));
@@ -469,7 +475,9 @@ TEST_CASE("curvature of quadrics agrees with discrete curvature of an OpenMesh t
             Curvature ours = fromMatrix(curvatureMatrix(c.q, x, f.t1, f.t2, f.n), f.t1, f.t2);
             double spin = 0.37 + 0.45 * ip; // the lattice is not aligned with anything
             // Meyer's operators on a valence-6 lattice whose one-ring is point-symmetric in the
-            // tangent plane converge as O(h^2) (Xu 2006): the error is about (h/L)^2 / L.
+            // tangent plane converge as O(h^2) (Xu 2006): the error is C (h/L)^2 / L (K: / L^2).
+            // Measured C <= 0.21 over these cases (the sphere's K is the worst; the cotangent H
+            // is exact there up to round-off); the bound takes C = 0.5.
             double errK[2], errH[2];
             for (int level = 0; level < 2; ++level) {
                 double h = (level == 0 ? 0.02 : 0.01) * c.scale;
@@ -481,7 +489,7 @@ TEST_CASE("curvature of quadrics agrees with discrete curvature of an OpenMesh t
                 errH[level] = std::abs(d.mean - meanOurs);
                 INFO("h = " << h << ": K " << d.gaussian << " vs " << ours.gaussian() << ", H " << d.mean << " vs "
                             << meanOurs);
-                double rel = 2.0 * (h / c.scale) * (h / c.scale); // 8e-4 at the coarse level
+                double rel = 0.5 * (h / c.scale) * (h / c.scale); // 2e-4 at the coarse level
                 double kTol = rel / (c.scale * c.scale), hTol = rel / c.scale;
                 CHECK(errK[level] < kTol);
                 CHECK(errH[level] < hTol);

@@ -47,8 +47,8 @@ struct Interface {
 Mat2 curvatureMatrix(const Quadric& surface, const Vec3& x, const Vec3& t1, const Vec3& t2, const Vec3& incident);
 
 // The interface for refraction from index k into kOut (Snell), or for reflection
-// (reflect = true, kOut = k). `reference` is any vector not parallel to the incident ray, used
-// for e2 at normal incidence.
+// (reflect = true, kOut = k). At normal incidence e2 is any unit vector perpendicular to the ray.
+// The point must be a regular point of the surface (|A x + b| > 0; not a cone's apex).
 Interface makeInterface(const Quadric& surface, const Vec3& point, const Vec3& incident, double k, double kOut,
                         bool reflect);
 
