@@ -62,6 +62,7 @@ void takeParseOptions(std::vector<std::string>& args, ParseOptions& options) {
         else if (a.rfind("-D", 0) == 0 && a.size() > 2 && a.find('=') != std::string::npos) addDeclare(a.substr(2), options);
         else if (a.rfind("Declare=", 0) == 0) addDeclare(a.substr(8), options);
         else if (a == "--skip-unsupported") options.skipUnsupported = true;
+        else if (a == "--no-warnings" || a == "-w") options.warnings = false;
         else if (a == "--max-iterations") options.maxIterations = parseCount(value(a), a);
         else if (a.rfind("--max-iterations=", 0) == 0) options.maxIterations = parseCount(a.substr(17), "--max-iterations");
         else if (a == "--max-array-elements") options.maxArrayElements = parseCount(value(a), a);

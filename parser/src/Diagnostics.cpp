@@ -110,7 +110,13 @@ void Interpreter::error(const SourceLocation& at, const std::string& message) {
     throw ParseError(at, message, formatAt(sources_, at, file, "error", message, ""));
 }
 
+void Interpreter::warnOnce(const Token& at, const std::string& message) {
+    if (!warningsShown_.insert("once:" + message).second) return;
+    warning(at, message);
+}
+
 void Interpreter::warning(const Token& at, const std::string& message) {
+    if (!options_.warnings) return;
     SourceLocation where = locationOf(at);
     std::string key = where.str() + message;
     if (!warningsShown_.insert(key).second) return;
@@ -119,6 +125,7 @@ void Interpreter::warning(const Token& at, const std::string& message) {
 }
 
 void Interpreter::warning(const SourceLocation& at, const std::string& message) {
+    if (!options_.warnings) return;
     std::string key = at.str() + message;
     if (!warningsShown_.insert(key).second) return;
     endDebugLine();

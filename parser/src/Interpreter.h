@@ -41,6 +41,8 @@ public:
     [[noreturn]] void error(const SourceLocation& at, const std::string& message);
     void warning(const Token& at, const std::string& message);
     void warning(const SourceLocation& at, const std::string& message);
+    // A warning shown once per parse whatever its location ("bounded_by is ignored").
+    void warnOnce(const Token& at, const std::string& message);
     [[noreturn]] void unexpected(const Token& t, const char* expected);
     [[noreturn]] void unclosed(const Token& end, const Token& keyword, const Token& brace);
     void unsupported(const Token& at, const std::string& feature); // error, or warning when skipping

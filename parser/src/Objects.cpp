@@ -354,7 +354,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
         }
         case kw_bounded_by: {
             // Only speeds POV-Ray up (its results are the same for valid bounds): parsed, then dropped.
-            warning(t, "bounded_by is ignored (it only speeds up POV-Ray)");
+            warnOnce(t, "bounded_by is ignored (it only speeds up POV-Ray)");
             Token bb = expect(Punct::LBrace, "after 'bounded_by'");
             for (;;) {
                 Token c = next();

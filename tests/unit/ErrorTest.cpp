@@ -72,3 +72,14 @@ TEST_CASE("binary garbage is an error, not a crash", "[errors]") {
     std::string garbage("#version 3.7;\n\x7f\x45\x4c\x46\x02\x01", 20);
     CHECK(errorOf(garbage).find("test.pov:2:1: error: unexpected byte") == 0);
 }
+
+TEST_CASE("some warnings are shown once per scene, and all can be silenced", "[errors][warnings]") {
+    std::string two = "sphere { 0, 1 bounded_by { box { -1, 1 } } }\nsphere { x, 1 bounded_by { box { 0, 2 } } }\n";
+    std::string out = parseText(two).output;
+    std::size_t first = out.find("bounded_by is ignored");
+    REQUIRE(first != std::string::npos);
+    CHECK(out.find("bounded_by is ignored", first + 1) == std::string::npos);
+    ParseOptions quiet;
+    quiet.warnings = false;
+    CHECK(parseText(two, quiet).output.empty());
+}

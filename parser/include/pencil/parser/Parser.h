@@ -30,6 +30,7 @@ struct ParseOptions {
     double clockDelta = 0.0, initialClock = 0.0, finalClock = 0.0;
     int frameNumber = 0, initialFrame = 0, finalFrame = 0;
     std::ostream* messages = nullptr; // #debug, warnings; stderr when null
+    bool warnings = true;             // false: warnings are not shown (errors and #debug still are)
 };
 
 // The intended image size from a scene's header comment ("// -w320 -h240"), if any.
