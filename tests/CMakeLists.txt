@@ -73,3 +73,8 @@ set_tests_properties("animation: frames match POV-Ray and split jobs are bit-ide
 add_test(NAME "regions: parts rendered separately assemble bit-identically"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_regions.py --pencil $<TARGET_FILE:pencil>)
 set_tests_properties("regions: parts rendered separately assemble bit-identically" PROPERTIES LABELS regions)
+
+add_test(NAME "render: renderable scenes/tests agree with POV-Ray 3.7"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render/run_render_golden.py --pencil $<TARGET_FILE:pencil>
+                 --dir ${PROJECT_SOURCE_DIR}/scenes/tests --renderable-only)
+set_tests_properties("render: renderable scenes/tests agree with POV-Ray 3.7" PROPERTIES LABELS render)

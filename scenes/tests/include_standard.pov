@@ -1,4 +1,5 @@
 // The standard include files load and their identifiers work.
+// render: skip (the camera sits inside coincident surfaces: which one a ray meets first is rounding)
 // expect debug-matches-povray
 // expect: len(objects) = 4
 // expect: objects[0].type = "box"

@@ -240,6 +240,8 @@ def main():
                         help='parallel scenes (at most %d)' % MAX_WORKERS)
     parser.add_argument('--timeout', type=float, default=600.0, help='seconds per command')
     parser.add_argument('files', nargs='*', help='scenes to run instead of the whole folder')
+    parser.add_argument('--renderable-only', action='store_true',
+                        help='skip scenes that are error cases, need arguments, or have no objects')
     args = parser.parse_args()
 
     try:
@@ -253,6 +255,17 @@ def main():
     else:
         folder = os.path.abspath(args.dir)
         scenes = sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith('.pov'))
+    if args.renderable_only:
+        # A parser-golden folder also holds error and command-line cases: keep the scenes that
+        # parse as they are and contain something to see.
+        def renderable(path):
+            text = open(path, errors='replace').read()
+            if '// expect error' in text or '// args:' in text or '// render: skip' in text:
+                return False
+            r = subprocess.run([args.pencil, 'parse', os.path.basename(path), '--json'], cwd=os.path.dirname(path),
+                               capture_output=True, text=True)
+            return r.returncode == 0 and '"objects":[]' not in r.stdout
+        scenes = [s for s in scenes if renderable(s)]
     if not scenes:
         print('no scenes found')
         return 1

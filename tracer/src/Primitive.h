@@ -49,6 +49,7 @@ struct Primitive {
     const Texture* texture = nullptr;
     const Interior* interior = nullptr;
     const Primitive* csgParent = nullptr; // the top CSG object this belongs to, if any
+    int order = 0; // the top-level object's place in the scene: breaks exact ties between surfaces
 
     // Geometry. Sphere: world centre/radius. Ellipsoid: object centre/radius + transform.
     Vec3 centre = Vec3::Zero();

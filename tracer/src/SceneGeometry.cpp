@@ -63,6 +63,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, const Primit
     p.inverted = inverted;
     p.opaque = !o.texture || !o.texture->pigment.hasTransparency();
     p.csgParent = csgTop;
+    p.order = order_;
     p.transform = o.transform;
     p.transformed = !o.transform.isIdentity();
     const Transform& T = o.transform;
@@ -172,6 +173,7 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
     std::vector<const Primitive*> bounded;
     for (const auto& o : scene.objects) {
         const Primitive* p = build(*o, false, nullptr);
+        ++order_;
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);
     }
@@ -216,7 +218,9 @@ void SceneGeometry::consider(const Primitive& p, const Ray& ray, bool shadowRay,
     scratch.clear();
     p.intersect(ray, scratch, counters.tests);
     for (const Hit& h : scratch) {
-        if (h.depth < closest && h.depth >= kMinIsectDepth && (!shadowRay || h.depth > kSmallTolerance)) {
+        // Coincident surfaces: an exact tie goes to the object that comes first in the scene.
+        bool better = h.depth < closest || (found && h.depth == closest && p.order < best.primitive->order);
+        if (better && h.depth >= kMinIsectDepth && (!shadowRay || h.depth > kSmallTolerance)) {
             best = h;
             closest = h.depth;
             found = true;

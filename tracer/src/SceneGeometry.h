@@ -37,6 +37,7 @@ private:
     std::vector<const Primitive*> unbounded_;
     std::vector<const Primitive*> ordered_;       // bounded top-level objects, BVH leaf order
     std::vector<Node> nodes_;
+    int order_ = 0; // scene order of the top-level object being built
 };
 
 } // namespace pencil::exact
