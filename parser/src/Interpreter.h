@@ -144,7 +144,16 @@ private:
         std::uint32_t macroName = 0;
         std::size_t scopeDepth;   // symbol scopes to drop when the frame ends
         const Token* toks = nullptr; // the file's token vector (stable once loaded)
+        // Array elements passed to a macro as bare arguments: copied back when the macro ends,
+        // which is how POV-Ray's by-reference element parameters behave.
+        struct WriteBack {
+            std::shared_ptr<ArrayValue> array;
+            std::size_t index;
+            std::shared_ptr<Symbol> parameter;
+        };
+        std::vector<WriteBack> writeBacks = {};
     };
+    void endMacroFrame(); // pops the current macro frame, writing element parameters back
     void pushFrame(const Frame& f) {
         frames_.push_back(f);
         frames_.back().toks = sources_.file(f.file).tokens.data();

@@ -1,6 +1,6 @@
 // The token stream: frames (files, macro bodies, function bodies), push-back, lookahead,
 // and the dispatch of directives. Loops and macros jump within cached token vectors.
-#include "Interpreter.h"
+#include "ExpressionParser.h"
 
 #include <cmath>
 
@@ -216,9 +216,7 @@ void Interpreter::runDirective(const Token& d) {
         for (;;) {
             Frame& f = frames_.back();
             if (f.blocks.empty() && f.kind == Frame::Macro) { // #break returns from a macro
-                scopes_.popTo(f.scopeDepth);
-                frames_.pop_back();
-                --macroDepth_;
+                endMacroFrame();
                 return;
             }
             if (f.blocks.empty()) error(d, "#break outside of a #switch, #while, #for or macro");
@@ -438,9 +436,7 @@ void Interpreter::directiveEnd(const Token& d) {
     Frame& f = frames_.back();
     if (f.blocks.empty()) {
         if (f.kind == Frame::Macro) {
-            scopes_.popTo(f.scopeDepth);
-            frames_.pop_back();
-            --macroDepth_;
+            endMacroFrame();
             return;
         }
         error(d, "#end without a matching #if, #while, #for, #switch or #macro");
@@ -514,10 +510,20 @@ void Interpreter::directiveMacro(const Token& d) {
     declare(name.symbol, std::shared_ptr<const MacroDef>(m), false, name);
 }
 
+void Interpreter::endMacroFrame() {
+    Frame& f = frames_.back();
+    for (auto& wb : f.writeBacks)
+        if (wb.index < wb.array->elements.size()) wb.array->elements[wb.index] = wb.parameter->value;
+    scopes_.popTo(f.scopeDepth);
+    frames_.pop_back();
+    --macroDepth_;
+}
+
 void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
     Token lp = next();
     if (!lp.is(Punct::LParen)) unexpected(lp, ("'(' to call the macro '" + spelling(name) + "'").c_str());
     std::vector<std::shared_ptr<Symbol>> args;
+    std::vector<Frame::WriteBack> pendingWriteBacks;
     if (!accept(Punct::RParen)) {
         for (;;) {
             // A bare identifier is passed by reference: the macro may #declare into it.
@@ -528,6 +534,33 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
                     !std::holds_alternative<std::shared_ptr<const FunctionDef>>(sym->value)) {
                     rawNext();
                     args.push_back(sym);
+                    goto separator;
+                }
+            }
+            // An array element alone, A[i], is passed by reference too (written back at the end).
+            if (pushback_.empty() && rawAt(0).kind == TokenKind::Identifier && rawAt(1).is(Punct::LBracket)) {
+                auto sym = lookup(rawAt(0).symbol);
+                auto* arr = sym ? std::get_if<std::shared_ptr<ArrayValue>>(&sym->value) : nullptr;
+                if (arr) {
+                    auto keep = *arr;
+                    Token arrayName = rawNext();
+                    std::size_t index = parseArrayIndex(arrayName, *keep);
+                    Value element = keep->elements[index];
+                    if (std::holds_alternative<std::monostate>(element))
+                        error(arrayName, "array element of '" + spelling(arrayName) + "' used before it was initialised");
+                    auto s = std::make_shared<Symbol>();
+                    s->declaredAt = locationOf(name);
+                    if (lookahead().is(Punct::Comma) || lookahead().is(Punct::RParen)) {
+                        s->value = element;
+                        pendingWriteBacks.push_back(Frame::WriteBack{keep, index, s});
+                    } else if (auto* n = std::get_if<Numeric>(&element)) {
+                        ExpressionParser p(*this); // the element begins a longer expression
+                        p.pendingPrimary = *n;
+                        s->value = p.additive();
+                    } else {
+                        s->value = element;
+                    }
+                    args.push_back(std::move(s));
                     goto separator;
                 }
             }
@@ -555,6 +588,7 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
     for (std::size_t i = 0; i < m.params.size(); ++i)
         if (i < args.size() && args[i]) scopes_.bindCurrent(m.params[i], args[i]);
     pushFrame(fr);
+    frames_.back().writeBacks = std::move(pendingWriteBacks);
     ++macroDepth_;
 }
 
