@@ -51,6 +51,21 @@ Rgb rgbOf(const Colour& c) { return c.rgb(); }
 
 bool startsNumericValue(Interpreter& in, const Token& t) { return startsNumeric(in, t); }
 
+namespace {
+// "finish { F_Id ... }": a block may start with an identifier of its own kind, copied first.
+// Returns true when it did; any other identifier there is an error.
+template <class T>
+bool copyDeclared(Interpreter& in, const Token& t, bool first, std::shared_ptr<T>& item, const char* kindName) {
+    if (!first || t.kind != TokenKind::Identifier) return false;
+    Value v = in.valueOf(t);
+    if (auto* id = std::get_if<std::shared_ptr<const T>>(&v)) {
+        *item = **id;
+        return true;
+    }
+    in.error(t, std::string("expected ") + kindName + " identifier, but '" + in.spelling(t) + "' is " + typeName(v));
+}
+} // namespace
+
 void Interpreter::skipBlock(const Token& open) {
     int depth = 1;
     while (depth > 0) {
@@ -166,14 +181,7 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
         if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
-        if (first && t.kind == TokenKind::Identifier) {
-            Value symValue = valueOf(t);
-            if (auto* id = std::get_if<std::shared_ptr<const FinishItem>>(&symValue)) {
-                *f = **id;
-                continue;
-            }
-            error(t, "expected a finish identifier, but '" + spelling(t) + "' is " + typeName(symValue));
-        }
+        if (copyDeclared(*this, t, first, f, "a finish")) continue;
         if (t.kind != TokenKind::Keyword) unexpected(t, "a finish item or '}'");
         switch (t.keyword) {
         case kw_ambient: fin.ambient = rgbOf(parseColour()); break;
@@ -257,14 +265,7 @@ std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) 
         Token t = next();
         if (t.is(Punct::RBrace)) break;
         if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
-        if (first && t.kind == TokenKind::Identifier) {
-            Value symValue = valueOf(t);
-            if (auto* id = std::get_if<std::shared_ptr<const InteriorItem>>(&symValue)) {
-                *in = **id;
-                continue;
-            }
-            error(t, "expected an interior identifier, but '" + spelling(t) + "' is " + typeName(symValue));
-        }
+        if (copyDeclared(*this, t, first, in, "an interior")) continue;
         if (t.is(kw_ior)) {
             Token at = lookahead();
             i.ior = parseFloat();
@@ -298,14 +299,7 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
             tex->value.pigment.transform = tex->value.pigment.transform.then(tr);
             continue;
         }
-        if (first && t.kind == TokenKind::Identifier) {
-            Value symValue = valueOf(t);
-            if (auto* id = std::get_if<std::shared_ptr<const TextureItem>>(&symValue)) {
-                *tex = **id;
-                continue;
-            }
-            error(t, "expected a texture identifier, but '" + spelling(t) + "' is " + typeName(symValue));
-        }
+        if (copyDeclared(*this, t, first, tex, "a texture")) continue;
         if (t.is(kw_pigment)) {
             auto p = parsePigment(t);
             tex->value.pigment = p->value;
@@ -345,14 +339,7 @@ std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) 
             }
             continue;
         }
-        if (first && t.kind == TokenKind::Identifier) {
-            Value symValue = valueOf(t);
-            if (auto* id = std::get_if<std::shared_ptr<const MaterialItem>>(&symValue)) {
-                *m = **id;
-                continue;
-            }
-            error(t, "expected a material identifier, but '" + spelling(t) + "' is " + typeName(symValue));
-        }
+        if (copyDeclared(*this, t, first, m, "a material")) continue;
         if (t.is(kw_texture)) {
             auto tex = parseTexture(t);
             if (m->texture) {
