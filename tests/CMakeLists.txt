@@ -78,3 +78,19 @@ add_test(NAME "render: renderable scenes/tests agree with POV-Ray 3.7"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render/run_render_golden.py --pencil $<TARGET_FILE:pencil>
                  --dir ${PROJECT_SOURCE_DIR}/scenes/tests --renderable-only)
 set_tests_properties("render: renderable scenes/tests agree with POV-Ray 3.7" PROPERTIES LABELS render)
+
+# Numerical stress suite: double results against a 512-bit MPFR oracle (CGAL::Gmpfr), and
+# renders with extreme values that must stay finite.
+find_library(STRESS_GMP_LIBRARY gmp)
+find_library(STRESS_MPFR_LIBRARY mpfr)
+add_executable(stress_tests
+  unit/main.cpp
+  stress/StressTest.cpp
+)
+target_link_libraries(stress_tests PRIVATE pencil_parser pencil_tracer CGAL::CGAL Catch2::Catch2)
+if(STRESS_MPFR_LIBRARY AND STRESS_GMP_LIBRARY)
+  target_link_libraries(stress_tests PRIVATE ${STRESS_MPFR_LIBRARY} ${STRESS_GMP_LIBRARY})
+endif()
+target_include_directories(stress_tests PRIVATE ${PROJECT_SOURCE_DIR}/tracer/src ${PROJECT_SOURCE_DIR}/parser/src
+                           ${PROJECT_SOURCE_DIR}/tests/unit)
+catch_discover_tests(stress_tests TEST_PREFIX "stress: " PROPERTIES LABELS stress)

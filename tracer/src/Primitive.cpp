@@ -203,7 +203,11 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
         double disc = b * b - a * c;
         if (disc <= 0.0) return;
         disc = std::sqrt(disc);
-        double t1 = (-b + disc) / a, t2 = (-b - disc) / a;
+        // POV-Ray computes (-b +- sqrt(disc)) / a, which cancels for the near root when |ac| << b^2
+        // (a ray almost along a paraboloid's axis or a cone's generator loses the surface: its
+        // issue 128). The stable pair q / a and c / q gives the same roots without cancellation.
+        double q = -(b + std::copysign(disc, b));
+        double t1 = q / a, t2 = c / q;
         if (t1 > kDepthTolerance && t1 < kMaxDistance) push(*this, out, t1, o + t1 * d, 0);
         if (t2 > kDepthTolerance && t2 < kMaxDistance) push(*this, out, t2, o + t2 * d, 0);
         return;
