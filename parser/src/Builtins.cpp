@@ -50,6 +50,10 @@ double srgbToLinear(double v) {
 } // namespace
 
 Numeric ExpressionParser::colourKeyword(const Token& kw) {
+    const bool srgb = kw.keyword == kw_srgb || kw.keyword == kw_srgbf || kw.keyword == kw_srgbt || kw.keyword == kw_srgbft;
+    // sRGB colours are converted into the working gamma, which must be known (as POV-Ray requires).
+    if (srgb && !in_.scene_.settings.assumedGamma)
+        in_.error(kw, "sRGB colours cannot be parsed before assumed_gamma has been set in global_settings");
     Numeric e = expression();
     Numeric c;
     c.size = 5;
