@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Run time against error: pencil (exact mode) and the real POV-Ray 3.7, side by side.
 
   scripts/bench.py [--quick] [--out DIR] [--scenes A.pov ...] [--sizes 1280x960 ...]
@@ -125,7 +125,35 @@ def main():
             f.write(f"| {e['scene']} | {e['width']}x{e['height']} | {e['threads']} | {e['seconds']} | {p['seconds']} | "
                     f"{float(p['seconds']) / float(e['seconds']):.2f}x | {e['max_error']} | "
                     f"{float(e['within_bound']) * 100:.3f} % |\n")
-    print(f"wrote {os.path.join(args.out, 'bench.csv')} and bench.md")
+    plot(rows, os.path.join(args.out, "bench.png"))
+    print(f"wrote {os.path.join(args.out, 'bench.csv')}, bench.md and bench.png")
+
+
+def plot(rows, path):
+    """Time against error per scene: one point per renderer and size (POV-Ray at zero error)."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("bench: matplotlib is missing (scripts/setup.sh installs python3-matplotlib); no plot written")
+        return
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    scenes = sorted({r["scene"] for r in rows})
+    for i, scene in enumerate(scenes):
+        colour = f"C{i}"
+        for r in (r for r in rows if r["scene"] == scene):
+            err = max(float(r["max_error"]), 1e-6)  # POV-Ray is the reference: drawn at the floor
+            marker = "s" if r["renderer"] == "povray" else "o"
+            ax.loglog(float(r["seconds"]), err, marker, color=colour, markersize=8,
+                      label=f"{scene} ({r['renderer']}, {r['width']}x{r['height']})")
+    ax.set_xlabel("wall time (s, median)")
+    ax.set_ylabel("max error against POV-Ray 3.7 (linear)")
+    ax.set_title("pencil exact mode (circles) and POV-Ray 3.7 (squares)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
 
 
 if __name__ == "__main__":
