@@ -40,7 +40,14 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
                     int h) {
     std::ofstream out(path);
     if (!out) throw UsageError{"cannot write the statistics file '" + path + "'"};
-    out << "{\"rays\": {\"camera\": " << s.cameraRays << ", \"reflection\": " << s.reflectionRays
+    const SceneFeatures& f = s.features;
+    out << "{\"features\": {\"objects\": " << f.objects << ", \"surfaces\": " << f.surfaces
+        << ", \"csg\": " << f.csgObjects << ", \"transparent\": " << f.transparentSurfaces
+        << ", \"refracting\": " << f.refractingSurfaces << ", \"reflective\": " << f.reflectiveSurfaces
+        << ", \"checker\": " << f.checkerSurfaces << ", \"lights\": {\"point\": " << f.pointLights
+        << ", \"spotlight\": " << f.spotLights << ", \"parallel\": " << f.parallelLights
+        << ", \"shadowless\": " << f.shadowlessLights << "}},\n";
+    out << " \"rays\": {\"camera\": " << s.cameraRays << ", \"reflection\": " << s.reflectionRays
         << ", \"refraction\": " << s.refractionRays << ", \"shadow\": " << s.shadowRays << "},\n"
         << " \"intersection_tests\": " << s.intersectionTests << ",\n"
         << " \"non_finite_pixels\": " << s.nonFinitePixels << ",\n"
@@ -230,6 +237,16 @@ int renderFrame(const std::string& scenePath, const std::string& output, const s
     if (stats.nonFinitePixels && !quiet)
         std::cerr << "pencil render: " << stats.nonFinitePixels << " channel values were NaN or infinite (written as 0)\n";
     if (printStats) {
+        const SceneFeatures& f = stats.features;
+        std::fprintf(stderr,
+                     "scene       %llu objects (%llu surfaces, %llu CSG): %llu transparent, %llu refracting, "
+                     "%llu reflective, %llu checker; lights %llu point, %llu spot, %llu parallel (%llu shadowless)\n",
+                     static_cast<unsigned long long>(f.objects), static_cast<unsigned long long>(f.surfaces),
+                     static_cast<unsigned long long>(f.csgObjects), static_cast<unsigned long long>(f.transparentSurfaces),
+                     static_cast<unsigned long long>(f.refractingSurfaces),
+                     static_cast<unsigned long long>(f.reflectiveSurfaces), static_cast<unsigned long long>(f.checkerSurfaces),
+                     static_cast<unsigned long long>(f.pointLights), static_cast<unsigned long long>(f.spotLights),
+                     static_cast<unsigned long long>(f.parallelLights), static_cast<unsigned long long>(f.shadowlessLights));
         std::fprintf(stderr,
                      "rays        camera %llu  reflection %llu  refraction %llu  shadow %llu\n"
                      "tests       %llu intersection tests\n"

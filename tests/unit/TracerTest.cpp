@@ -203,3 +203,24 @@ TEST_CASE("the image does not depend on the thread count", "[tracer][threads]") 
     Framebuffer two = renderExact(p.scene, o);
     CHECK(one.rgb == two.rgb);
 }
+
+TEST_CASE("a matte scene traces no reflection or refraction rays, even with glass declared", "[tracer][features]") {
+    auto p = test::parseText("#declare Glass = material { texture { pigment { color rgbf <1, 1, 1, 0.9> } "
+                             "finish { reflection 0.2 } } interior { ior 1.5 } }\n"
+                             "camera { location <0, 1, -4> look_at 0 }\nlight_source { <3, 5, -3> color rgb 1 }\n"
+                             "plane { y, -1 pigment { checker } }\nsphere { 0, 1 pigment { color rgb <1, 0, 0> } }\n");
+    RenderOptions o;
+    o.width = 32;
+    o.height = 24;
+    RenderStats stats;
+    renderExact(p.scene, o, &stats);
+    CHECK(stats.features.objects == 2);
+    CHECK(stats.features.checkerSurfaces == 1);
+    CHECK(stats.features.reflectiveSurfaces == 0);
+    CHECK(stats.features.refractingSurfaces == 0);
+    CHECK(stats.features.pointLights == 1);
+    CHECK(stats.reflectionRays == 0);
+    CHECK(stats.refractionRays == 0);
+    CHECK(stats.cameraRays == 32 * 24);
+    CHECK(stats.shadowRays > 0);
+}

@@ -54,6 +54,37 @@ private:
 
 } // namespace
 
+namespace {
+void countObject(const Object& o, SceneFeatures& f) {
+    if (!o.children.empty()) {
+        ++f.csgObjects;
+        for (const auto& c : o.children) countObject(*c, f);
+        return;
+    }
+    ++f.surfaces;
+    if (!o.texture) return;
+    const Texture& t = *o.texture;
+    bool transparent = t.pigment.hasTransparency();
+    f.transparentSurfaces += transparent;
+    f.refractingSurfaces += transparent && o.interior && o.interior->ior != 1.0;
+    f.reflectiveSurfaces += (t.finish.reflectionMax > 0).any() || (t.finish.reflectionMin > 0).any();
+    f.checkerSurfaces += t.pigment.kind == Pigment::Kind::Checker;
+}
+} // namespace
+
+SceneFeatures analyseScene(const Scene& scene) {
+    SceneFeatures f;
+    f.objects = scene.objects.size();
+    for (const auto& o : scene.objects) countObject(*o, f);
+    for (const auto& l : scene.lights) {
+        if (l.spotlight) ++f.spotLights;
+        else if (l.parallel) ++f.parallelLights;
+        else ++f.pointLights;
+        f.shadowlessLights += l.shadowless;
+    }
+    return f;
+}
+
 Framebuffer renderExact(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
     auto t0 = Clock::now();
     exact::SceneGeometry geometry(scene);
@@ -117,6 +148,7 @@ Framebuffer renderExact(const Scene& scene, const RenderOptions& options, Render
         for (float& v : fb.rgb) v = v > 0 ? static_cast<float>(std::pow(static_cast<double>(v), gamma)) : v;
 
     if (stats) {
+        stats->features = analyseScene(scene);
         for (const auto& c : counters) {
             stats->cameraRays += c.camera;
             stats->reflectionRays += c.reflection;

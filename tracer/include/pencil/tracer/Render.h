@@ -18,7 +18,17 @@ struct RenderOptions {
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1; // -1: to the edge
 };
 
+// What a scene uses, found before rendering (the tracer does no reflection, refraction or
+// pattern work for surfaces that do not need it).
+struct SceneFeatures {
+    std::uint64_t objects = 0, surfaces = 0, csgObjects = 0;
+    std::uint64_t transparentSurfaces = 0, refractingSurfaces = 0, reflectiveSurfaces = 0, checkerSurfaces = 0;
+    std::uint64_t pointLights = 0, spotLights = 0, parallelLights = 0, shadowlessLights = 0;
+};
+SceneFeatures analyseScene(const Scene& scene);
+
 struct RenderStats {
+    SceneFeatures features;
     std::uint64_t cameraRays = 0, reflectionRays = 0, refractionRays = 0, shadowRays = 0;
     std::uint64_t intersectionTests = 0;
     std::uint64_t nonFinitePixels = 0; // NaN or infinite results, written as 0
