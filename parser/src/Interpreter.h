@@ -31,7 +31,6 @@ public:
     Token expect(Punct p, const char* context);
     // expect(p, "after", kw): the message ("'{' after 'sphere'") is only built on failure.
     Token expect(Punct p, const char* phrase, const Token& subject);
-    Token expectKeyword(Keyword k, const char* context);
 
     // ---- diagnostics (Diagnostics.cpp) ----
     SourceLocation locationOf(const Token& t) const;
@@ -124,14 +123,13 @@ private:
 
     // A conditional or loop open in a frame.
     struct Block {
-        enum Kind { If, While, For, Switch, Case } kind;
+        enum Kind { If, While, For, Case } kind; // Case: a taken clause of a #switch
         Token where;
         std::size_t conditionPos = 0; // While: first token of "(cond)"; For: first body token
         std::size_t endPos = 0;       // position after the matching #end, once known (0: unknown)
         std::uint64_t iterations = 0;
         std::uint32_t forVar = 0;
         double forEnd = 0, forStep = 1;
-        double switchValue = 0;
     };
     // A stretch of tokens being read: a file, a macro body, a function body.
     struct Frame {
@@ -224,14 +222,10 @@ private:
 public:
     // State visible to item parsers.
     Scene scene_;
-    bool cameraSeen_ = false;
     std::shared_ptr<const TextureItem> defaultTexture_;
-    std::shared_ptr<const FinishItem> defaultFinish_;
-    std::shared_ptr<const PigmentItem> defaultPigment_;
     // Function evaluation: parameter bindings of the innermost function call.
     std::vector<std::unordered_map<std::uint32_t, Numeric>> functionArgs_;
     Value evaluateFunction(const FunctionDef& f, const std::vector<Numeric>& args, const Token& at);
-    std::uint32_t randomState(int stream) const;
     std::vector<std::uint32_t> randomStreams_;
 };
 

@@ -45,8 +45,6 @@ bool startsNumeric(Interpreter& in, const Token& t) {
     }
 }
 
-Rgb rgbOf(const Colour& c) { return c.rgb(); }
-
 } // namespace
 
 bool startsNumericValue(Interpreter& in, const Token& t) { return startsNumeric(in, t); }
@@ -184,8 +182,8 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
         if (copyDeclared(*this, t, first, f, "a finish")) continue;
         if (t.kind != TokenKind::Keyword) unexpected(t, "a finish item or '}'");
         switch (t.keyword) {
-        case kw_ambient: fin.ambient = rgbOf(parseColour()); break;
-        case kw_emission: fin.emission = rgbOf(parseColour()); break;
+        case kw_ambient: fin.ambient = parseColour().rgb(); break;
+        case kw_emission: fin.emission = parseColour().rgb(); break;
         case kw_diffuse:
             fin.diffuse = parseFloat();
             if (accept(Punct::Comma)) {
@@ -210,7 +208,7 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
         case kw_reflection_exponent: fin.reflectionExponent = parseFloat(); break;
         case kw_reflection: {
             if (!lookahead().is(Punct::LBrace)) {
-                Rgb c = rgbOf(parseColour());
+                Rgb c = parseColour().rgb();
                 fin.reflectionMin = fin.reflectionMax = c;
                 fin.reflectionFalloff = 1.0;
                 break;
@@ -218,11 +216,11 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
             Token rb = next();
             bool second = false;
             if (startsNumeric(*this, lookahead())) {
-                Rgb c1 = rgbOf(parseColour());
+                Rgb c1 = parseColour().rgb();
                 fin.reflectionMin = fin.reflectionMax = c1;
                 accept(Punct::Comma);
                 if (startsNumeric(*this, lookahead())) {
-                    fin.reflectionMax = rgbOf(parseColour());
+                    fin.reflectionMax = parseColour().rgb();
                     second = true;
                 }
             }

@@ -295,7 +295,6 @@ void Interpreter::parseStatement(const Token& t) {
         case kw_camera: {
             auto cam = parseCamera(t);
             scene_.camera = *cam;
-            cameraSeen_ = true;
             return;
         }
         case kw_light_source: {

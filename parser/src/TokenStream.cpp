@@ -86,7 +86,7 @@ bool Interpreter::isSafeInLookahead(const Token& d) const {
         const Frame& f = frames_.back();
         if (f.blocks.empty()) return f.kind == Frame::Macro;
         auto k = f.blocks.back().kind;
-        return k == Block::If || k == Block::Switch || k == Block::Case;
+        return k == Block::If || k == Block::Case;
     }
     default: return false;
     }
@@ -145,18 +145,6 @@ Token Interpreter::expect(Punct p, const char* phrase, const Token& subject) {
     if (!t.is(p)) {
         std::string context = std::string(phrase) + " '" + spelling(subject) + "'";
         std::string what = std::string("'") + punctSpelling(p) + "' " + context;
-        unexpected(t, what.c_str());
-    }
-    return t;
-}
-
-Token Interpreter::expectKeyword(Keyword k, const char* context) {
-    Token t = next();
-    if (!t.is(k)) {
-        std::string what(1, '\'');
-        what.append(keywordName(k));
-        what.push_back('\'');
-        if (context && *context) what += std::string(" ") + context;
         unexpected(t, what.c_str());
     }
     return t;
@@ -229,7 +217,7 @@ void Interpreter::runDirective(const Token& d) {
             }
             skipConditional(b.where, false, false);
             frames_.back().blocks.pop_back();
-            if (b.kind == Block::Case || b.kind == Block::Switch) return;
+            if (b.kind == Block::Case) return;
         }
     }
     case kw_macro: directiveMacro(d); return;
@@ -424,9 +412,7 @@ void Interpreter::directiveSwitch(const Token& d) {
             error(stop, "#elseif inside #switch");
         }
         if (match) {
-            Block b{Block::Case, d};
-            b.switchValue = value;
-            frames_.back().blocks.push_back(b);
+            frames_.back().blocks.push_back(Block{Block::Case, d});
             return;
         }
     }
@@ -444,7 +430,6 @@ void Interpreter::directiveEnd(const Token& d) {
     Block& b = f.blocks.back();
     switch (b.kind) {
     case Block::If:
-    case Block::Switch:
     case Block::Case: f.blocks.pop_back(); return;
     case Block::While: {
         b.endPos = f.pos;
@@ -492,7 +477,6 @@ void Interpreter::directiveMacro(const Token& d) {
             Token p = rawNext();
             if (p.kind != TokenKind::Identifier) unexpected(p, "a parameter name");
             m->params.push_back(p.symbol);
-            m->optional.push_back(false);
             if (rawAt(0).is(Punct::Comma)) rawNext(); // commas between parameters are optional
             if (rawAt(0).is(Punct::RParen)) {
                 rawNext();

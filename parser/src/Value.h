@@ -75,7 +75,6 @@ struct ObjectNode {
 struct MacroDef {
     std::uint32_t name = 0;
     std::vector<std::uint32_t> params;
-    std::vector<bool> optional;
     std::uint32_t file = 0;
     std::size_t bodyBegin = 0, bodyEnd = 0; // token indices: first body token, the closing #end
     SourceLocation where;

@@ -227,7 +227,6 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
     case PrimitiveKind::Intersection: {
         // Keep a child's hit if it lies inside every other child (intersection) or outside all
         // of them (merge: inner surfaces vanish).
-        std::size_t first = out.size();
         for (const Primitive* c : children) {
             std::size_t begin = out.size();
             c->intersect(ray, out, tests);
@@ -247,7 +246,6 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
             }
             out.resize(w);
         }
-        (void)first;
         return;
     }
     }

@@ -48,7 +48,6 @@ struct Primitive {
     bool opaque = true; // no filter or transmit anywhere in its texture
     const Texture* texture = nullptr;
     const Interior* interior = nullptr;
-    const Primitive* csgParent = nullptr; // the top CSG object this belongs to, if any
     int order = 0; // the top-level object's place in the scene: breaks exact ties between surfaces
 
     // Geometry. Sphere: world centre/radius. Ellipsoid: object centre/radius + transform.

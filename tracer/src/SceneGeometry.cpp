@@ -53,7 +53,7 @@ Transform canonicalFrame(const Vec3& origin, const Vec3& axis, double radius, do
 
 } // namespace
 
-const Primitive* SceneGeometry::build(const Object& o, bool invert, const Primitive* csgTop) {
+const Primitive* SceneGeometry::build(const Object& o, bool invert) {
     store_.emplace_back();
     Primitive& p = store_.back();
     const bool inverted = o.inverse != invert;
@@ -62,7 +62,6 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, const Primit
     p.noShadow = o.noShadow;
     p.inverted = inverted;
     p.opaque = !o.texture || !o.texture->pigment.hasTransparency();
-    p.csgParent = csgTop;
     p.order = order_;
     p.transform = o.transform;
     p.transformed = !o.transform.isIdentity();
@@ -139,10 +138,9 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, const Primit
                                                         : PrimitiveKind::Intersection;
         if (inverted) k = k == PrimitiveKind::Intersection ? PrimitiveKind::Merge : PrimitiveKind::Intersection;
         p.kind = k;
-        const Primitive* top = csgTop ? csgTop : &p;
         for (std::size_t i = 0; i < o.children.size(); ++i) {
             bool childInvert = inverted != (o.kind == ObjectKind::Difference && i > 0);
-            p.children.push_back(build(*o.children[i], childInvert, top));
+            p.children.push_back(build(*o.children[i], childInvert));
         }
         bool first = true;
         Aabb b;
@@ -159,7 +157,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, const Primit
             if (!c->opaque) p.opaque = false;
     }
     for (const auto& clip : o.clippedBy) {
-        const Primitive* c = build(*clip, false, nullptr);
+        const Primitive* c = build(*clip, false);
         p.clips.push_back(c);
         if (!c->inverted) p.bounds = intersectBoxes(p.bounds, c->bounds);
     }
@@ -172,7 +170,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, const Primit
 SceneGeometry::SceneGeometry(const Scene& scene) {
     std::vector<const Primitive*> bounded;
     for (const auto& o : scene.objects) {
-        const Primitive* p = build(*o, false, nullptr);
+        const Primitive* p = build(*o, false);
         ++order_;
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);

@@ -28,7 +28,7 @@ private:
         int left = -1, right = -1; // children, or -1 for a leaf
         int first = 0, count = 0;  // leaf: range in ordered_
     };
-    const Primitive* build(const Object& object, bool invert, const Primitive* csgTop);
+    const Primitive* build(const Object& object, bool invert);
     int buildBvh(int first, int count);
     void consider(const Primitive& p, const Ray& ray, bool shadowRay, double& closest, Hit& best, bool& found,
                   std::vector<Hit>& scratch, RayCounters& counters) const;
