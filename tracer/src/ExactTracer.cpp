@@ -20,6 +20,19 @@ double metallicF(double cosine) {
     return std::clamp(f, 0.0, 1.0);
 }
 
+// What a surface lets through: (r f + t, g f + t, b f + t) of its pigment.
+Rgb transmitted(const Colour& c) {
+    return Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
+}
+
+// Interior fade over a path of length `depth` inside the interior: exponential for
+// fade_power >= 1000, else fade_colour + (1 - fade_colour) / (1 + (depth / fade_distance)^fade_power).
+Rgb interiorFade(const Interior& in, double depth) {
+    if (in.fadePower >= 1000) return (-(1.0 - in.fadeColour) * (depth / in.fadeDistance)).exp();
+    double k = 1.0 + std::pow(depth / in.fadeDistance, in.fadePower);
+    return in.fadeColour + (1.0 - in.fadeColour) / k;
+}
+
 double cubicSpline(double low, double high, double pos) {
     if (pos < low) return 0.0;
     if (pos >= high) return 1.0;
@@ -110,7 +123,7 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
         for (const LightSource& light : scene_.lights)
             result += lightContribution(light, hit.point, normal, ray, interiors, C, finish, att, counters, scratch);
 
-    Rgb filCol(C.red * C.filter + C.transmit, C.green * C.filter + C.transmit, C.blue * C.filter + C.transmit);
+    Rgb filCol = transmitted(C);
     if (finish.conserveEnergy)
         filCol *= Rgb((1.0 - reflec[0]), (1.0 - reflec[1]), (1.0 - reflec[2])).min(1.0);
     double trans = std::min(1.0, std::abs(grey(filCol)));
@@ -122,15 +135,7 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
         tir = refract(hit.point, ray, normal, prim.interior, weight * w1, level, interiors, rfrCol, counters, scratch);
         Rgb attCol = Rgb::Ones();
         const Interior* in = prim.interior;
-        if (interiors.contains(in) && std::abs(in->fadeDistance) > kEpsilon) {
-            if (in->fadePower >= 1000) {
-                double depth = hit.depth / in->fadeDistance;
-                attCol *= (-(1.0 - in->fadeColour) * depth).exp();
-            } else {
-                double k = 1.0 + std::pow(hit.depth / in->fadeDistance, in->fadePower);
-                attCol *= in->fadeColour + (1.0 - in->fadeColour) / k;
-            }
-        }
+        if (interiors.contains(in) && std::abs(in->fadeDistance) > kEpsilon) attCol = interiorFade(*in, hit.depth);
         result += tir ? Rgb(attCol * rfrCol) : Rgb(attCol * rfrCol * filCol);
     }
 
@@ -230,16 +235,11 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
             colour = Rgb::Zero();
             return false;
         }
-        colour *= Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
+        colour *= transmitted(c);
         if (const Interior* in = p.interior) {
-            if (interiors.contains(in) && in->fadePower > 0.0 && std::abs(in->fadeDistance) > kEpsilon) {
-                if (in->fadePower >= 1000) {
-                    colour *= (-(1.0 - in->fadeColour) * (hit.depth / in->fadeDistance)).exp();
-                } else {
-                    double k = 1.0 + std::pow(hit.depth / in->fadeDistance, in->fadePower);
-                    colour *= in->fadeColour + (1.0 - in->fadeColour) / k;
-                }
-            }
+            // Shadow rays, unlike eye rays, also need fade_power > 0 (ComputeShadowTexture).
+            if (interiors.contains(in) && in->fadePower > 0.0 && std::abs(in->fadeDistance) > kEpsilon)
+                colour *= interiorFade(*in, hit.depth);
             if (!interiors.remove(in)) interiors.push(in);
         }
         if ((colour.abs() < kEpsilon).all()) return false;
