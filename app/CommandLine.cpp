@@ -1,6 +1,8 @@
 #include "CommandLine.h"
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 namespace pencil::app {
 
@@ -29,6 +31,23 @@ bool takeFlag(std::vector<std::string>& args, const std::string& name) {
         }
     }
     return false;
+}
+
+int parseSize(const std::string& s, const std::string& option, int maxValue) {
+    char* end = nullptr;
+    long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || *end || v <= 0 || v > maxValue)
+        throw UsageError{option + " needs a size from 1 to " + std::to_string(maxValue) + ", got '" + s + "'"};
+    return static_cast<int>(v);
+}
+
+std::pair<int, int> sceneHeaderSize(const std::string& scenePath) {
+    std::ifstream in(scenePath);
+    if (!in) throw UsageError{"cannot read the scene '" + scenePath + "'"};
+    std::ostringstream text;
+    text << in.rdbuf();
+    auto [w, h] = headerImageSize(text.str());
+    return {w.value_or(320), h.value_or(240)};
 }
 
 namespace {

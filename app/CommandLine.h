@@ -21,4 +21,10 @@ void takeParseOptions(std::vector<std::string>& args, ParseOptions& options);
 std::optional<std::string> takeValue(std::vector<std::string>& args, const std::string& name);
 bool takeFlag(std::vector<std::string>& args, const std::string& name);
 
+// An integer option value from 1 to maxValue (image sizes, threads, bits).
+int parseSize(const std::string& value, const std::string& option, int maxValue);
+
+// The image size a scene's header comment asks for ("// -w320 -h240"), else 320x240.
+std::pair<int, int> sceneHeaderSize(const std::string& scenePath);
+
 } // namespace pencil::app

@@ -11,15 +11,6 @@
 
 namespace pencil::app {
 
-namespace {
-int positive(const std::string& s, const std::string& what) {
-    char* end = nullptr;
-    long v = std::strtol(s.c_str(), &end, 10);
-    if (s.empty() || *end || v <= 0 || v > 65535) throw UsageError{what + " needs a positive size, got '" + s + "'"};
-    return static_cast<int>(v);
-}
-} // namespace
-
 int referenceCommand(std::vector<std::string> args) {
     ParseOptions parse;
     takeParseOptions(args, parse);
@@ -28,9 +19,9 @@ int referenceCommand(std::vector<std::string> args) {
     ref.declares = parse.declares;
     std::string output, scene;
     if (auto v = takeValue(args, "-o")) output = *v;
-    if (auto v = takeValue(args, "-W")) ref.width = positive(*v, "-W");
-    if (auto v = takeValue(args, "-H")) ref.height = positive(*v, "-H");
-    if (auto v = takeValue(args, "--bits")) ref.bits = positive(*v, "--bits");
+    if (auto v = takeValue(args, "-W")) ref.width = parseSize(*v, "-W", 65535);
+    if (auto v = takeValue(args, "-H")) ref.height = parseSize(*v, "-H", 65535);
+    if (auto v = takeValue(args, "--bits")) ref.bits = parseSize(*v, "--bits", 65535);
     if (auto v = takeValue(args, "--cache-dir")) ref.cacheDir = *v;
     ref.linear = takeFlag(args, "--linear");
     ref.useCache = !takeFlag(args, "--no-cache");
@@ -38,8 +29,8 @@ int referenceCommand(std::vector<std::string> args) {
     for (const auto& a : args) {
         if (a.rfind("+O", 0) == 0 && a.size() > 2) output = a.substr(2);
         else if (a.rfind("+I", 0) == 0 && a.size() > 2) scene = a.substr(2);
-        else if (a.rfind("+W", 0) == 0 && a.size() > 2) ref.width = positive(a.substr(2), "+W");
-        else if (a.rfind("+H", 0) == 0 && a.size() > 2) ref.height = positive(a.substr(2), "+H");
+        else if (a.rfind("+W", 0) == 0 && a.size() > 2) ref.width = parseSize(a.substr(2), "+W", 65535);
+        else if (a.rfind("+H", 0) == 0 && a.size() > 2) ref.height = parseSize(a.substr(2), "+H", 65535);
         else if (!a.empty() && a[0] != '-' && a[0] != '+' && scene.empty()) scene = a;
         else throw UsageError{"unexpected argument '" + a + "'"};
     }
@@ -51,11 +42,7 @@ int referenceCommand(std::vector<std::string> args) {
     // The files the scene reads decide the cache key; pencil's own parser knows them. A scene
     // with features pencil does not parse still gets a reference, keyed by the scene alone.
     std::vector<std::string> inputs;
-    std::ifstream in(scene);
-    if (!in) throw UsageError{"cannot read the scene '" + scene + "'"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto [hw, hh] = headerImageSize(text.str());
+    auto [headerWidth, headerHeight] = sceneHeaderSize(scene);
     try {
         std::ostringstream sink;
         ParseOptions tolerant = parse;
@@ -65,8 +52,8 @@ int referenceCommand(std::vector<std::string> args) {
     } catch (const ParseError&) {
         inputs = {scene};
     }
-    if (ref.width == 0) ref.width = hw.value_or(320);
-    if (ref.height == 0) ref.height = hh.value_or(240);
+    if (ref.width == 0) ref.width = headerWidth;
+    if (ref.height == 0) ref.height = headerHeight;
 
     try {
         ReferenceResult r = renderReference(scene, output, ref, inputs);

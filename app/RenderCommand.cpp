@@ -24,12 +24,7 @@ namespace pencil::app {
 
 namespace {
 
-int size(const std::string& s, const std::string& what) {
-    char* end = nullptr;
-    long v = std::strtol(s.c_str(), &end, 10);
-    if (s.empty() || *end || v <= 0 || v > 100000) throw UsageError{what + " needs a size from 1 to 100000, got '" + s + "'"};
-    return static_cast<int>(v);
-}
+int size(const std::string& s, const std::string& what) { return parseSize(s, what, 100000); }
 
 std::string lower(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -59,9 +54,7 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
 } // namespace
 
 int renderFrame(const std::string& scenePath, const std::string& output, const std::string& ext, ParseOptions parse,
-                RenderOptions render, int width, int height, int bits, bool linear, bool quiet, bool printStats,
-                const std::string& statsJson);
-std::array<std::string, 4> regionSpec;
+                RenderOptions render, int bits, bool linear, bool quiet, bool printStats, const std::string& statsJson);
 
 // One bound of a region: a 1-based pixel number, or a fraction of the size ("0.5").
 int regionBound(const std::string& v, int size, bool end) {
@@ -69,9 +62,9 @@ int regionBound(const std::string& v, int size, bool end) {
     char* e = nullptr;
     double d = std::strtod(v.c_str(), &e);
     if (*e || !std::isfinite(d) || d < 0) throw UsageError{"bad region bound '" + v + "'"};
-    int pixel = (v.find('.') != std::string::npos && d <= 1.0) ? static_cast<int>(std::lround(d * size))
-                                                              : static_cast<int>(d) - (end ? 0 : 1);
-    if (!end && v.find('.') != std::string::npos && d <= 1.0) pixel = static_cast<int>(std::floor(d * size));
+    const bool fraction = v.find('.') != std::string::npos && d <= 1.0;
+    int pixel = fraction ? static_cast<int>(end ? std::lround(d * size) : std::floor(d * size))
+                         : static_cast<int>(d) - (end ? 0 : 1); // 1-based inclusive -> [begin, end)
     return std::clamp(pixel, 0, size);
 }
 
@@ -153,7 +146,26 @@ int renderCommand(std::vector<std::string> args) {
     int last = std::min(finalFrame, subsetEnd ? subsetEnd : finalFrame);
     if (animated && first > last) throw UsageError{"the frame subset +SF/+EF lies outside +KFI..+KFF"};
     const std::string baseOutput = output;
-    regionSpec = {region[0], region[1], region[2], region[3]};
+
+    // The size (image_width / image_height must be known while parsing) and the region are the
+    // same for every frame.
+    auto [headerWidth, headerHeight] = sceneHeaderSize(scenePath);
+    render.width = width ? width : headerWidth;
+    render.height = height ? height : headerHeight;
+    // Colour and error planes in float, plus the 8/16-bit copy the writer makes.
+    double bytes = static_cast<double>(render.width) * render.height * 3 * (2 * sizeof(float) + 2);
+    double physical = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+    if (physical > 0 && bytes > 0.75 * physical)
+        throw UsageError{"an image of " + std::to_string(render.width) + "x" + std::to_string(render.height) + " needs " +
+                         std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB of memory, more than this " +
+                         "machine can give (" + std::to_string(static_cast<long long>(physical / (1 << 20))) + " MiB)"};
+    parse.imageWidth = render.width;
+    parse.imageHeight = render.height;
+    render.x0 = regionBound(region[0], render.width, false);
+    render.y0 = regionBound(region[1], render.height, false);
+    render.x1 = regionBound(region[2], render.width, true);
+    render.y1 = regionBound(region[3], render.height, true);
+    if (render.x0 >= render.x1 || render.y0 >= render.y1) throw UsageError{"the region is empty"};
     for (int frameNo = animated ? first : 0; frameNo <= (animated ? last : 0); ++frameNo) {
         if (animated) {
             // clock runs from +KI at the first frame to +KF at the last; names get the frame
@@ -172,42 +184,18 @@ int renderCommand(std::vector<std::string> args) {
             n = std::string(digits.size() > n.size() ? digits.size() - n.size() : 0, '0') + n;
             output = (b.parent_path() / (b.stem().string() + n + b.extension().string())).string();
         }
-        int rc = renderFrame(scenePath, output, ext, parse, render, width, height, bits, linear, quiet, printStats,
-                             statsJson);
+        int rc = renderFrame(scenePath, output, ext, parse, render, bits, linear, quiet, printStats, statsJson);
         if (rc != 0) return rc;
     }
     return 0;
 }
 
 int renderFrame(const std::string& scenePath, const std::string& output, const std::string& ext, ParseOptions parse,
-                RenderOptions render, int width, int height, int bits, bool linear, bool quiet, bool printStats,
-                const std::string& statsJson) {
+                RenderOptions render, int bits, bool linear, bool quiet, bool printStats, const std::string& statsJson) {
     using Clock = std::chrono::steady_clock;
     auto t0 = Clock::now();
     std::ostringstream sink;
     if (quiet) parse.messages = &sink;
-    // image_width / image_height must be known while parsing: take the header size first.
-    std::ifstream in(scenePath);
-    if (!in) throw UsageError{"cannot read the scene '" + scenePath + "'"};
-    std::ostringstream text;
-    text << in.rdbuf();
-    auto [hw, hh] = headerImageSize(text.str());
-    render.width = width ? width : hw.value_or(320);
-    render.height = height ? height : hh.value_or(240);
-    // Colour and error planes in float, plus the 8/16-bit copy the writer makes.
-    double bytes = static_cast<double>(render.width) * render.height * 3 * (2 * sizeof(float) + 2);
-    double physical = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
-    if (physical > 0 && bytes > 0.75 * physical)
-        throw UsageError{"an image of " + std::to_string(render.width) + "x" + std::to_string(render.height) + " needs " +
-                         std::to_string(static_cast<long long>(bytes / (1 << 20))) + " MiB of memory, more than this " +
-                         "machine can give (" + std::to_string(static_cast<long long>(physical / (1 << 20))) + " MiB)"};
-    parse.imageWidth = render.width;
-    parse.imageHeight = render.height;
-    render.x0 = regionBound(regionSpec[0], render.width, false);
-    render.y0 = regionBound(regionSpec[1], render.height, false);
-    render.x1 = regionBound(regionSpec[2], render.width, true);
-    render.y1 = regionBound(regionSpec[3], render.height, true);
-    if (render.x0 >= render.x1 || render.y0 >= render.y1) throw UsageError{"the region is empty"};
     Scene scene = parseScene(scenePath, parse);
     auto t1 = Clock::now();
 
