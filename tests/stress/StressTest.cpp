@@ -26,6 +26,16 @@ using namespace pencil;
 using namespace pencil::exact;
 
 namespace {
+// The exact root a computed depth stands for: the one nearest to it.
+double nearestRoot(const std::vector<double>& roots, double depth) {
+    double best = roots[0];
+    for (double t : roots)
+        if (std::abs(t - depth) < std::abs(best - depth)) best = t;
+    return best;
+}
+} // namespace
+
+namespace {
 
 constexpr double u = 0x1p-53; // unit roundoff of double
 constexpr int kBits = 512;    // oracle precision: its own error (2^-512) is negligible
@@ -128,9 +138,7 @@ void checkSphereLike(const Primitive& p, const Ray& ray, const SphereOracle& s, 
             w.add(err, tc, b);
             continue;
         }
-        double best = roots[0];
-        for (double t : roots)
-            if (std::abs(t - h.depth) < std::abs(best - h.depth)) best = t;
+        double best = nearestRoot(roots, h.depth);
         double err = std::abs(h.depth - best), b = bound(best);
         w.add(err, best, b);
         INFO("depth " << h.depth << " exact " << best << " err " << err << " bound " << b << " hc2 " << hc2);
@@ -355,9 +363,7 @@ QuadricOutcome checkQuadric(const Quadric& q, const Ray& ray, Worst& w) {
             CHECK(std::abs(dbl(b * b - a * c)) <= discBand);
             continue;
         }
-        double best = roots[0];
-        for (double t : roots)
-            if (std::abs(t - h.depth) < std::abs(best - h.depth)) best = t;
+        double best = nearestRoot(roots, h.depth);
         double err = std::abs(h.depth - best), bd = bound(best);
         w.add(err, best, bd);
         INFO("depth " << h.depth << " exact " << best << " err " << err << " bound " << bd << " a " << dbl(a) << " b "
