@@ -13,13 +13,6 @@ namespace {
 double max3(const Rgb& c) { return std::max({c[0], c[1], c[2]}); }
 double grey(const Rgb& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
 
-// The empirical Fresnel-like term POV-Ray uses for "metallic" (x: angle / 90 degrees).
-double metallicF(double cosine) {
-    double x = std::abs(std::acos(std::clamp(cosine, -1.0, 1.0))) / (M_PI / 2);
-    double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
-    return std::clamp(f, 0.0, 1.0);
-}
-
 // What a surface lets through: (r f + t, g f + t, b f + t) of its pigment.
 Rgb transmitted(const Colour& c) {
     return Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
@@ -41,6 +34,13 @@ double cubicSpline(double low, double high, double pos) {
 }
 
 } // namespace
+
+// The empirical Fresnel-like term POV-Ray uses for "metallic" (x: angle / 90 degrees).
+double metallicF(double cosine) {
+    double x = std::abs(std::acos(std::clamp(cosine, -1.0, 1.0))) / (M_PI / 2);
+    double f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    return std::clamp(f, 0.0, 1.0);
+}
 
 Colour pigmentAt(const Pigment& pigment, const Vec3& point) {
     if (pigment.kind == Pigment::Kind::Solid) return pigment.colour;
@@ -66,31 +66,17 @@ Rgb ExactTracer::trace(const Ray& ray, double weight, int level, const InteriorS
     return shade(hit, ray, weight, continued ? level : level + 1, interiors, counters, scratch);
 }
 
-Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
-                       RayCounters& counters, std::vector<Hit>& scratch) const {
+Vec3 facingNormal(const Hit& hit, const Ray& ray) {
     const Primitive& prim = *hit.primitive;
     Vec3 normal = prim.normalAt(hit);
     if (prim.inverted) normal = -normal;
     if (normal.dot(ray.direction) > 0.0) normal = -normal; // face the ray
-    if (!prim.texture) return Rgb::Zero();
-    const Finish& finish = prim.texture->finish;
-    const Colour C = pigmentAt(prim.texture->pigment, hit.point);
-    const Rgb rgb = C.rgb();
-    const double adc = scene_.settings.adcBailout;
+    return normal;
+}
 
-    // Reflectivity (ComputeReflectivity) and the reflection ray's weight.
-    double reflWeight = weight;
+Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rgb& rgb) {
     Rgb reflec = Rgb::Zero();
-    double cosIncidence = -ray.direction.dot(normal);
     if (finish.fresnel) {
-        // Relative ior for reflection: inverted with respect to refraction (ComputeRelativeIOR).
-        double ior = 1.0;
-        const Interior* in = prim.interior;
-        if (in) {
-            if (interiors.empty()) ior = in->ior;
-            else if (interiors.contains(in)) ior = interiors.size == 1 ? 1.0 / in->ior : interiors.back()->ior / in->ior;
-            else ior = in->ior / interiors.back()->ior;
-        }
         double sqx = ior * ior + cosIncidence * cosIncidence - 1.0;
         if (sqx > 0.0) {
             double g = std::sqrt(sqx), c = cosIncidence;
@@ -101,9 +87,7 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
         } else {
             reflec = finish.reflectionMax;
         }
-        reflWeight *= max3(reflec);
     } else {
-        reflWeight *= std::max(max3(finish.reflectionMax), max3(finish.reflectionMin));
         double frac = std::abs(finish.reflectionFalloff - 1.0) > kEpsilon ? std::pow(1.0 - cosIncidence, finish.reflectionFalloff)
                                                                           : 1.0 - cosIncidence;
         if (std::abs(frac) < kEpsilon) reflec = finish.reflectionMin;
@@ -114,14 +98,83 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
         double F = metallicF(cosIncidence);
         reflec *= 1.0 + finish.reflectionMetallic * (1.0 - F) * (rgb - 1.0);
     }
+    return reflec;
+}
+
+double lightAttenuation(const LightSource& light, const Vec3& toLight, double distance) {
+    double a = 1.0;
+    if (light.spotlight) {
+        Vec3 spotDir = (light.pointAt - light.position).normalized();
+        double cosTheta = -toLight.dot(spotDir);
+        if (cosTheta <= 0.0) return 0.0;
+        a = std::pow(cosTheta, light.tightness);
+        double cosRadius = std::cos(light.radius * M_PI / 180.0), cosFalloff = std::cos(light.falloff * M_PI / 180.0);
+        if (cosRadius > 0.0 && cosTheta < cosRadius) a *= cubicSpline(cosFalloff, cosRadius, cosTheta);
+    }
+    if (a > 0.0 && light.fadePower > 0.0 && std::abs(light.fadeDistance) > kEpsilon)
+        a *= 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
+    return a;
+}
+
+Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
+                       RayCounters& counters, std::vector<Hit>& scratch) const {
+    SurfaceResponse r = respond(hit, ray, weight, level, interiors, ShadowHints{}, counters, scratch);
+    Rgb colours[2];
+    for (int i = 0; i < r.count; ++i) {
+        const SecondaryRay& s = r.rays[i];
+        colours[i] = trace(s.ray, s.weight, s.level, s.interiors, s.continued, counters, scratch);
+    }
+    return combine(r, colours);
+}
+
+Rgb ExactTracer::combine(const SurfaceResponse& r, const Rgb* colours) {
+    Rgb result = r.local;
+    for (int i = 0; i < r.count; ++i) {
+        const SecondaryRay& s = r.rays[i];
+        // exponent E raises the reflected colour to 1/E (POV-Ray stores the reciprocal).
+        result += s.exponent != 1.0 ? Rgb(s.coefficient * colours[i].pow(1.0 / s.exponent)) : Rgb(s.coefficient * colours[i]);
+    }
+    return result;
+}
+
+SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weight, int level,
+                                     const InteriorStack& interiors, const ShadowHints& hints, RayCounters& counters,
+                                     std::vector<Hit>& scratch) const {
+    SurfaceResponse response;
+    const Primitive& prim = *hit.primitive;
+    if (!prim.texture) return response;
+    const Vec3 normal = facingNormal(hit, ray);
+    const Finish& finish = prim.texture->finish;
+    const Colour C = pigmentAt(prim.texture->pigment, hit.point);
+    const Rgb rgb = C.rgb();
+    const double adc = scene_.settings.adcBailout;
+
+    // Reflectivity (ComputeReflectivity) and the reflection ray's weight.
+    double cosIncidence = -ray.direction.dot(normal);
+    double ior = 1.0;
+    if (finish.fresnel) {
+        // Relative ior for reflection: inverted with respect to refraction (ComputeRelativeIOR).
+        if (const Interior* in = prim.interior) {
+            if (interiors.empty()) ior = in->ior;
+            else if (interiors.contains(in)) ior = interiors.size == 1 ? 1.0 / in->ior : interiors.back()->ior / in->ior;
+            else ior = in->ior / interiors.back()->ior;
+        }
+    }
+    const Rgb reflec = reflectivity(finish, cosIncidence, ior, rgb);
+    const double reflWeight = weight * (finish.fresnel ? max3(reflec)
+                                                      : std::max(max3(finish.reflectionMax), max3(finish.reflectionMin)));
 
     // The layer's own brightness is reduced when it is transparent.
     double att = effectiveVersion_ < 3.7 ? 1.0 - (C.filter * max3(rgb) + C.transmit) : 1.0 - C.filter - C.transmit;
 
     Rgb result = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
     if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)
-        for (const LightSource& light : scene_.lights)
-            result += lightContribution(light, hit.point, normal, ray, interiors, C, finish, att, counters, scratch);
+        for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+            bool clear = i < 64 && (hints.clearLights >> i & 1u);
+            result += lightContribution(scene_.lights[i], clear, hints, hit.point, normal, ray, interiors, C, finish, att,
+                                        counters, scratch);
+        }
+    response.local = result;
 
     Rgb filCol = transmitted(C);
     if (finish.conserveEnergy)
@@ -131,54 +184,45 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
     bool tir = false;
     if (prim.interior && trans > adc) {
         double w1 = filCol.abs().maxCoeff();
-        Rgb rfrCol = Rgb::Zero();
-        tir = refract(hit.point, ray, normal, prim.interior, weight * w1, level, interiors, rfrCol, counters, scratch);
+        SecondaryRay s = refraction(hit.point, ray, normal, prim.interior, weight * w1, level, interiors, counters);
         Rgb attCol = Rgb::Ones();
         const Interior* in = prim.interior;
         if (interiors.contains(in) && std::abs(in->fadeDistance) > kEpsilon) attCol = interiorFade(*in, hit.depth);
-        result += tir ? Rgb(attCol * rfrCol) : Rgb(attCol * rfrCol * filCol);
+        tir = s.kind == SecondaryRay::Kind::InternalReflection;
+        s.coefficient = tir ? attCol : Rgb(attCol * filCol);
+        response.rays[response.count++] = s;
     }
 
-    // Under total internal reflection the reflection was already traced by refract().
+    // Under total internal reflection the reflection was already traced by the refraction step.
     if (!tir && (reflec != 0.0).any()) {
-        Rgb rflCol = reflect(hit.point, ray, normal, reflWeight, level, interiors, counters, scratch);
-        // exponent E raises the reflected colour to 1/E (POV-Ray stores the reciprocal).
-        if (finish.reflectionExponent != 1.0) rflCol = rflCol.pow(1.0 / finish.reflectionExponent);
-        result += reflec * rflCol;
+        SecondaryRay s = reflection(hit.point, ray, normal, reflWeight, level, interiors, counters);
+        s.coefficient = reflec;
+        s.exponent = finish.reflectionExponent;
+        response.rays[response.count++] = s;
     }
-    return result;
+    return response;
 }
 
-Rgb ExactTracer::lightContribution(const LightSource& light, const Vec3& point, const Vec3& normal, const Ray& eye,
-                                   const InteriorStack& interiors, const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
+Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const ShadowHints& hints, const Vec3& point,
+                                   const Vec3& normal, const Ray& eye, const InteriorStack& interiors,
+                                   const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
                                    std::vector<Hit>& scratch) const {
     Vec3 toLight = light.position - point;
     double distance = toLight.norm();
     toLight /= distance;
-    Vec3 spotDir = (light.pointAt - light.position).normalized();
     if (light.parallel) {
+        Vec3 spotDir = (light.pointAt - light.position).normalized();
         distance *= -spotDir.dot(toLight);
         toLight = -spotDir;
     }
-    // Attenuate_Light: spotlight cone and distance fade.
-    double a = 1.0;
-    if (light.spotlight) {
-        double cosTheta = -toLight.dot(spotDir);
-        if (cosTheta <= 0.0) return Rgb::Zero();
-        a = std::pow(cosTheta, light.tightness);
-        double cosRadius = std::cos(light.radius * M_PI / 180.0), cosFalloff = std::cos(light.falloff * M_PI / 180.0);
-        if (cosRadius > 0.0 && cosTheta < cosRadius) a *= cubicSpline(cosFalloff, cosRadius, cosTheta);
-    }
-    if (a > 0.0 && light.fadePower > 0.0 && std::abs(light.fadeDistance) > kEpsilon)
-        a *= 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
-    Rgb lightColour = light.colour * a;
+    Rgb lightColour = light.colour * lightAttenuation(light, toLight, distance);
     if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
     if (normal.dot(toLight) < kEpsilon) return Rgb::Zero(); // the light is behind the surface
 
-    if (!light.shadowless && !shadow(point, toLight, distance, interiors, lightColour, counters, scratch))
+    if (!light.shadowless && !clear &&
+        !shadow(point, toLight, distance, interiors, lightColour, hints.occluders, counters, scratch))
         return Rgb::Zero();
     if (!((lightColour.abs() > kEpsilon).any())) return Rgb::Zero();
-
     const Rgb rgb = pigment.rgb();
     Rgb out = Rgb::Zero();
     if (finish.diffuse > 0.0) {
@@ -212,7 +256,8 @@ Rgb ExactTracer::lightContribution(const LightSource& light, const Vec3& point, 
 }
 
 bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance, const InteriorStack& eyeInteriors,
-                         Rgb& colour, RayCounters& counters, std::vector<Hit>& scratch) const {
+                         Rgb& colour, const std::vector<const Primitive*>* occluders, RayCounters& counters,
+                         std::vector<Hit>& scratch) const {
     // TracePointLightShadowRay without the per-thread blocker cache (which makes POV-Ray's
     // terminator pixels depend on the pixel order): from the point itself, no offset. The
     // shadow ray starts inside the interiors the eye ray was in, and interior fade applies to
@@ -223,7 +268,9 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
     for (int guard = 0; guard < 1000; ++guard) {
         ++counters.shadow;
         Hit hit;
-        if (!geometry_.nearest(ray, remaining, true, hit, scratch, counters)) return true;
+        bool found = occluders ? geometry_.nearestAmong(*occluders, ray, remaining, true, hit, scratch, counters)
+                               : geometry_.nearest(ray, remaining, true, hit, scratch, counters);
+        if (!found) return true;
         if (!(hit.depth < remaining - kSmallTolerance && hit.depth > kSmallTolerance)) return true;
         const Primitive& p = *hit.primitive;
         if (p.opaque || !p.texture) {
@@ -249,16 +296,21 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
     return true;
 }
 
-Rgb ExactTracer::reflect(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
-                         const InteriorStack& interiors, RayCounters& counters, std::vector<Hit>& scratch) const {
+SecondaryRay ExactTracer::reflection(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
+                                     const InteriorStack& interiors, RayCounters& counters) const {
     ++counters.reflection;
-    Ray r{point, (ray.direction - 2.0 * ray.direction.dot(normal) * normal).normalized()};
-    return trace(r, weight, level, interiors, false, counters, scratch);
+    SecondaryRay s;
+    s.kind = SecondaryRay::Kind::Reflection;
+    s.ray = Ray{point, (ray.direction - 2.0 * ray.direction.dot(normal) * normal).normalized()};
+    s.weight = weight;
+    s.level = level;
+    s.interiors = interiors;
+    return s;
 }
 
-bool ExactTracer::refract(const Vec3& point, const Ray& ray, const Vec3& normal, const Interior* interior,
-                          double weight, int level, const InteriorStack& interiors, Rgb& colour, RayCounters& counters,
-                          std::vector<Hit>& scratch) const {
+SecondaryRay ExactTracer::refraction(const Vec3& point, const Ray& ray, const Vec3& normal, const Interior* interior,
+                                     double weight, int level, const InteriorStack& interiors,
+                                     RayCounters& counters) const {
     // The interior stack decides the relative ior: nested objects count as outside their
     // containers, overlaps belong to the object met last (ComputeRefraction).
     InteriorStack next = interiors;
@@ -277,21 +329,31 @@ bool ExactTracer::refract(const Vec3& point, const Ray& ray, const Vec3& normal,
     }
     if (std::abs(ior - 1.0) < kEpsilon) {
         // Same medium on both sides: the ray continues, and its trace level is not increased.
-        Ray r{point, ray.direction};
-        colour = trace(r, weight, level, next, true, counters, scratch);
-        return false;
+        SecondaryRay s;
+        s.kind = SecondaryRay::Kind::Continued;
+        s.ray = Ray{point, ray.direction};
+        s.weight = weight;
+        s.level = level;
+        s.continued = true;
+        s.interiors = next;
+        return s;
     }
     double n = -ray.direction.dot(normal); // normal faces the ray, so n >= 0
     double t = 1.0 + ior * ior * (n * n - 1.0);
     if (t < 0.0) {
-        colour += reflect(point, ray, normal, weight, level, interiors, counters, scratch);
-        return true;
+        SecondaryRay s = reflection(point, ray, normal, weight, level, interiors, counters);
+        s.kind = SecondaryRay::Kind::InternalReflection;
+        return s;
     }
     t = ior * n - std::sqrt(t);
     ++counters.refraction;
-    Ray r{point, ior * ray.direction + t * normal};
-    colour = trace(r, weight, level, next, false, counters, scratch);
-    return false;
+    SecondaryRay s;
+    s.kind = SecondaryRay::Kind::Refraction;
+    s.ray = Ray{point, ior * ray.direction + t * normal};
+    s.weight = weight;
+    s.level = level;
+    s.interiors = next;
+    return s;
 }
 
 } // namespace pencil::exact

@@ -6,6 +6,7 @@
 #include "SceneGeometry.h"
 
 #include <array>
+#include <cstdint>
 
 namespace pencil::exact {
 
@@ -34,6 +35,37 @@ struct InteriorStack {
     }
 };
 
+// A ray a surface sends on (reflection, refraction, the mirror ray of total internal
+// reflection, or a ray continued unbent through a surface of equal ior), with what its colour
+// is multiplied by: result += coefficient * colour^(1/exponent).
+struct SecondaryRay {
+    enum class Kind : std::uint8_t { Reflection, Refraction, InternalReflection, Continued };
+    Kind kind = Kind::Reflection;
+    Ray ray;
+    double weight = 1;
+    int level = 0;
+    bool continued = false;
+    InteriorStack interiors;
+    Rgb coefficient = Rgb::Ones();
+    double exponent = 1; // reflection exponent E: the colour is raised to 1/E
+};
+
+// What a surface gives at one hit: its own light (ambient, emission, the lights) and the rays
+// it sends on; the colour is `local` plus each secondary ray's term (combine()).
+struct SurfaceResponse {
+    Rgb local = Rgb::Zero();
+    std::array<SecondaryRay, 2> rays;
+    int count = 0;
+};
+
+// What a caller already knows about shadows at a hit: lights whose shadow volume holds no
+// occluder (bit i: light i; those need no shadow ray), and, for the others, a list that holds
+// every object a shadow ray could meet (searched instead of the whole scene), or null.
+struct ShadowHints {
+    std::uint64_t clearLights = 0;
+    const std::vector<const Primitive*>* occluders = nullptr;
+};
+
 class ExactTracer {
 public:
     ExactTracer(const Scene& scene, const SceneGeometry& geometry);
@@ -41,6 +73,19 @@ public:
     // POV-Ray's TraceRay: black past max_trace_level or below adc_bailout.
     Rgb trace(const Ray& ray, double weight, int level, const InteriorStack& interiors, bool continued,
               RayCounters& counters, std::vector<Hit>& scratch) const;
+
+    // The surface's response at a hit found for `ray` (level already counts this hit).
+    SurfaceResponse respond(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
+                            const ShadowHints& hints, RayCounters& counters, std::vector<Hit>& scratch) const;
+    // local + sum of coefficient * colour^(1/exponent) over the secondary rays' colours.
+    static Rgb combine(const SurfaceResponse& response, const Rgb* colours);
+
+    const Rgb& background() const { return background_; }
+    double effectiveVersion() const { return effectiveVersion_; }
+
+    // Attenuates `colour` by the objects between point and the light; false when fully blocked.
+    bool shadow(const Vec3& point, const Vec3& toLight, double distance, const InteriorStack& eyeInteriors, Rgb& colour,
+                const std::vector<const Primitive*>* occluders, RayCounters& counters, std::vector<Hit>& scratch) const;
 
 private:
     const Scene& scene_;
@@ -50,19 +95,25 @@ private:
 
     Rgb shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
               RayCounters& counters, std::vector<Hit>& scratch) const;
-    Rgb lightContribution(const LightSource& light, const Vec3& point, const Vec3& normal, const Ray& eye,
-                          const InteriorStack& interiors, const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
-                          std::vector<Hit>& scratch) const;
-    // Attenuates `colour` by the objects between point and the light; false when fully blocked.
-    bool shadow(const Vec3& point, const Vec3& toLight, double distance, const InteriorStack& eyeInteriors, Rgb& colour,
-                RayCounters& counters, std::vector<Hit>& scratch) const;
-    Rgb reflect(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
-                const InteriorStack& interiors, RayCounters& counters, std::vector<Hit>& scratch) const;
-    // Returns true on total internal reflection (its colour then is not filtered).
-    bool refract(const Vec3& point, const Ray& ray, const Vec3& normal, const Interior* interior, double weight,
-                 int level, const InteriorStack& interiors, Rgb& colour, RayCounters& counters,
-                 std::vector<Hit>& scratch) const;
+    Rgb lightContribution(const LightSource& light, bool clear, const ShadowHints& hints, const Vec3& point,
+                          const Vec3& normal, const Ray& eye, const InteriorStack& interiors, const Colour& pigment,
+                          const Finish& finish, double att, RayCounters& counters, std::vector<Hit>& scratch) const;
+    SecondaryRay reflection(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
+                            const InteriorStack& interiors, RayCounters& counters) const;
+    // The refracted (or continued, or under total internal reflection the mirror) ray.
+    SecondaryRay refraction(const Vec3& point, const Ray& ray, const Vec3& normal, const Interior* interior,
+                            double weight, int level, const InteriorStack& interiors, RayCounters& counters) const;
 };
+
+// The facing shading normal at a hit (inverse flag applied, turned towards the ray).
+Vec3 facingNormal(const Hit& hit, const Ray& ray);
+// The Fresnel-or-falloff reflectivity of a finish at incidence cosine `cosIncidence`
+// (ComputeReflectivity), and the metallic tint; `ior` is the relative ior for fresnel.
+Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rgb& pigment);
+// Spotlight cone and distance fade (Attenuate_Light) for a light seen along toLight at distance.
+double lightAttenuation(const LightSource& light, const Vec3& toLight, double distance);
+// POV-Ray's empirical metallic term for a cosine, and the light colour it tints.
+double metallicF(double cosine);
 
 // The pigment's colour at a world point (solid colour or checker).
 Colour pigmentAt(const Pigment& pigment, const Vec3& point);

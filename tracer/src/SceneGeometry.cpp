@@ -250,4 +250,12 @@ bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit
     return found;
 }
 
+bool SceneGeometry::nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth,
+                                 bool shadowRay, Hit& best, std::vector<Hit>& scratch, RayCounters& counters) const {
+    double closest = maxDepth;
+    bool found = false;
+    for (const Primitive* p : objects) consider(*p, ray, shadowRay, closest, best, found, scratch, counters);
+    return found;
+}
+
 } // namespace pencil::exact

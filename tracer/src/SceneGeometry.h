@@ -22,6 +22,16 @@ public:
     bool nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit& best, std::vector<Hit>& scratch,
                  RayCounters& counters) const;
 
+    // The same search over a list that holds every object the ray can meet.
+    bool nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth, bool shadowRay,
+                      Hit& best, std::vector<Hit>& scratch, RayCounters& counters) const;
+
+    // Every top-level object whose bounds may meet `volume` (a conservative test), appended to
+    // `out`; objects with no_shadow are left out for shadow volumes. Returns false, with `out`
+    // incomplete, as soon as more than `limit` were found.
+    template <class Volume>
+    bool objectsMeeting(const Volume& volume, bool shadowRay, std::size_t limit, std::vector<const Primitive*>& out) const;
+
 private:
     struct Node {
         Aabb box;
@@ -39,5 +49,37 @@ private:
     std::vector<Node> nodes_;
     int order_ = 0; // scene order of the top-level object being built
 };
+
+template <class Volume>
+bool SceneGeometry::objectsMeeting(const Volume& volume, bool shadowRay, std::size_t limit,
+                                   std::vector<const Primitive*>& out) const {
+    for (const Primitive* p : unbounded_)
+        if (!(shadowRay && p->noShadow) && volume.mayMeetUnbounded(*p)) {
+            out.push_back(p);
+            if (out.size() > limit) return false;
+        }
+    if (nodes_.empty()) return true;
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& n = nodes_[stack[--top]];
+        if (!volume.mayMeet(n.box)) continue;
+        if (n.left < 0) {
+            for (int i = n.first; i < n.first + n.count; ++i) {
+                const Primitive* p = ordered_[i];
+                if ((shadowRay && p->noShadow) || !volume.mayMeet(p->bounds)) continue;
+                out.push_back(p);
+                if (out.size() > limit) return false;
+            }
+        } else if (top + 2 <= 128) {
+            stack[top++] = n.right;
+            stack[top++] = n.left;
+        } else {
+            return false; // deeper than the stack: no proof
+        }
+    }
+    return true;
+}
 
 } // namespace pencil::exact
