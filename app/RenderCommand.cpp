@@ -1,7 +1,9 @@
-// pencil render SCENE -o OUT [-W W] [-H H] [--mode exact] [--threads N] [-I DIR] [-D NAME=VALUE]
-//                     [--bits 8|16] [--linear] [--stats] [--stats-json FILE] [--quiet]
+// pencil render SCENE -o OUT [-W W] [-H H] [--mode pencil|exact] [--tolerance T] [--error-map FILE.png]
+//                     [--threads N] [-I DIR] [-D NAME=VALUE] [--bits 8|16] [--linear] [--stats]
+//                     [--stats-json FILE] [--quiet]
 // and POV-Ray's spellings: +W640 +H480 +Oout.png +Iscene.pov +Lpath +WTn Declare=N=V
 #include "CommandLine.h"
+#include "ErrorMap.h"
 
 #include "pencil/compare/ColourEncoding.h"
 #include "pencil/compare/ImageIO.h"
@@ -31,6 +33,13 @@ std::string lower(std::string s) {
     return s;
 }
 
+// How a frame is written and reported.
+struct FrameOutput {
+    std::string ext, statsJson, errorMap;
+    int bits = 8;
+    bool linear = false, quiet = false, printStats = false, pencil = true;
+};
+
 void writeStatsJson(const std::string& path, const RenderStats& s, double parseSeconds, double writeSeconds, int w,
                     int h) {
     std::ofstream out(path);
@@ -45,6 +54,16 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
     out << " \"rays\": {\"camera\": " << s.cameraRays << ", \"reflection\": " << s.reflectionRays
         << ", \"refraction\": " << s.refractionRays << ", \"shadow\": " << s.shadowRays << "},\n"
         << " \"intersection_tests\": " << s.intersectionTests << ",\n"
+        << " \"searches\": {\"scene\": " << s.sceneSearches << ", \"list\": " << s.listSearches << "},\n"
+        << " \"mode\": \"" << s.mode << "\", \"tolerance\": " << s.tolerance << ",\n"
+        << " \"pencil\": {\"pencils\": " << s.pencil.pencils << ", \"splits\": " << s.pencil.splits
+        << ", \"exact_rays\": " << s.pencil.exactRays << ", \"surface_hits\": " << s.pencil.surfaceHits
+        << ", \"paraxial_hits\": " << s.pencil.paraxialHits << ", \"paraxial_fallbacks\": " << s.pencil.paraxialFallbacks
+        << ", \"background_rays\": " << s.pencil.backgroundRays
+        << ", \"shadow_volumes_clear\": " << s.pencil.shadowVolumesClear
+        << ", \"shadow_volumes_blocked\": " << s.pencil.shadowVolumesBlocked
+        << ", \"matrices\": {\"transfer\": " << s.pencil.transferMatrices << ", \"surface\": " << s.pencil.surfaceMatrices
+        << "}, \"retraced_pixels\": " << s.pencil.retracedPixels << "},\n"
         << " \"non_finite_pixels\": " << s.nonFinitePixels << ",\n"
         << " \"width\": " << w << ", \"height\": " << h << ",\n"
         << " \"seconds\": {\"parse\": " << parseSeconds << ", \"setup\": " << s.setupSeconds
@@ -53,8 +72,8 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
 
 } // namespace
 
-int renderFrame(const std::string& scenePath, const std::string& output, const std::string& ext, ParseOptions parse,
-                RenderOptions render, int bits, bool linear, bool quiet, bool printStats, const std::string& statsJson);
+int renderFrame(const std::string& scenePath, const std::string& output, ParseOptions parse, RenderOptions render,
+                const FrameOutput& out);
 
 // One bound of a region: a 1-based pixel number, or a fraction of the size ("0.5").
 int regionBound(const std::string& v, int size, bool end) {
@@ -72,20 +91,34 @@ int renderCommand(std::vector<std::string> args) {
     ParseOptions parse;
     takeParseOptions(args, parse);
     RenderOptions render;
-    std::string output, scenePath, statsJson;
-    int width = 0, height = 0, bits = 8;
+    std::string output, scenePath;
+    FrameOutput out;
+    int width = 0, height = 0;
     if (auto v = takeValue(args, "-o")) output = *v;
     if (auto v = takeValue(args, "-W")) width = size(*v, "-W");
     if (auto v = takeValue(args, "-H")) height = size(*v, "-H");
     if (auto v = takeValue(args, "--threads")) render.threads = size(*v, "--threads");
-    if (auto v = takeValue(args, "--bits")) bits = size(*v, "--bits");
-    if (auto v = takeValue(args, "--stats-json")) statsJson = *v;
+    if (auto v = takeValue(args, "--bits")) out.bits = size(*v, "--bits");
+    if (auto v = takeValue(args, "--stats-json")) out.statsJson = *v;
     if (auto v = takeValue(args, "--mode")) {
-        if (*v != "exact") throw UsageError{"unknown --mode '" + *v + "' (available: exact)"};
+        if (*v != "exact" && *v != "pencil") throw UsageError{"unknown --mode '" + *v + "' (available: pencil, exact)"};
+        out.pencil = *v == "pencil";
     }
-    bool linear = takeFlag(args, "--linear");
-    bool printStats = takeFlag(args, "--stats");
-    bool quiet = takeFlag(args, "--quiet");
+    if (auto v = takeValue(args, "--tolerance")) {
+        char* end = nullptr;
+        double t = std::strtod(v->c_str(), &end);
+        if (v->empty() || *end || !std::isfinite(t) || t < 0 || t > 255)
+            throw UsageError{"--tolerance needs a number of 8-bit steps from 0 to 255, got '" + *v + "'"};
+        render.tolerance = t;
+    }
+    if (auto v = takeValue(args, "--error-map")) {
+        out.errorMap = *v;
+        if (lower(std::filesystem::path(*v).extension().string()) != ".png")
+            throw UsageError{"--error-map writes a PNG: give a .png name, got '" + *v + "'"};
+    }
+    out.linear = takeFlag(args, "--linear");
+    out.printStats = takeFlag(args, "--stats");
+    out.quiet = takeFlag(args, "--quiet");
     // A part of the image, as POV-Ray's +SC/+SR/+EC/+ER (first/last column/row, 1-based and
     // inclusive, or fractions of the size when written with a point and at most 1), or
     // --region X0,Y0,X1,Y1 in the same terms.
@@ -129,10 +162,12 @@ int renderCommand(std::vector<std::string> args) {
         else throw UsageError{"unexpected argument '" + a + "'"};
     }
     if (scenePath.empty() || output.empty())
-        throw UsageError{"usage: pencil render SCENE -o OUT.png|OUT.exr [-W W] [-H H] [--mode exact] [--threads N] "
-                         "[-I DIR] [-D NAME=VALUE] [--bits 8|16] [--linear] [--stats] [--stats-json FILE] [--quiet]"};
-    if (bits != 8 && bits != 16) throw UsageError{"--bits must be 8 or 16"};
+        throw UsageError{"usage: pencil render SCENE -o OUT.png|OUT.exr [-W W] [-H H] [--mode pencil|exact] "
+                         "[--tolerance T] [--error-map FILE.png] [--threads N] [-I DIR] [-D NAME=VALUE] [--bits 8|16] "
+                         "[--linear] [--stats] [--stats-json FILE] [--quiet]"};
+    if (out.bits != 8 && out.bits != 16) throw UsageError{"--bits must be 8 or 16"};
     std::string ext = lower(std::filesystem::path(output).extension().string());
+    out.ext = ext;
     if (ext != ".png" && ext != ".exr")
         throw UsageError{"cannot tell the image format of '" + output + "': use a .png or .exr name"};
     std::filesystem::path dir = std::filesystem::absolute(output).parent_path();
@@ -184,14 +219,15 @@ int renderCommand(std::vector<std::string> args) {
             n = std::string(digits.size() > n.size() ? digits.size() - n.size() : 0, '0') + n;
             output = (b.parent_path() / (b.stem().string() + n + b.extension().string())).string();
         }
-        int rc = renderFrame(scenePath, output, ext, parse, render, bits, linear, quiet, printStats, statsJson);
+        int rc = renderFrame(scenePath, output, parse, render, out);
         if (rc != 0) return rc;
     }
     return 0;
 }
 
-int renderFrame(const std::string& scenePath, const std::string& output, const std::string& ext, ParseOptions parse,
-                RenderOptions render, int bits, bool linear, bool quiet, bool printStats, const std::string& statsJson) {
+int renderFrame(const std::string& scenePath, const std::string& output, ParseOptions parse, RenderOptions render,
+                const FrameOutput& out) {
+    const bool quiet = out.quiet, linear = out.linear;
     using Clock = std::chrono::steady_clock;
     auto t0 = Clock::now();
     std::ostringstream sink;
@@ -201,30 +237,40 @@ int renderFrame(const std::string& scenePath, const std::string& output, const s
 
     render.progress = !quiet;
     RenderStats stats;
-    Framebuffer fb = renderExact(scene, render, &stats);
+    Framebuffer fb = out.pencil ? renderPencil(scene, render, &stats) : renderExact(scene, render, &stats);
 
     auto t2 = Clock::now();
     LinearImage image;
     image.width = fb.width;
     image.height = fb.height;
     image.rgb = std::move(fb.rgb);
-    if (fb.noGamma) {
+    image.error = std::move(fb.error);
+    if (fb.noGamma && !linear) {
         // Legacy scenes without assumed_gamma: POV-Ray writes the values unencoded; undo the
-        // writer's sRGB step so that the file holds them as computed.
-        if (!linear)
-            for (float& v : image.rgb) v = srgbDecode(std::clamp(v, 0.0f, 1.0f));
+        // writer's sRGB step so that the file holds them as computed. An error bound e around
+        // v becomes the larger side of the decoded interval.
+        for (std::size_t i = 0; i < image.rgb.size(); ++i) {
+            float v = std::clamp(image.rgb[i], 0.0f, 1.0f), e = image.error[i];
+            float at = srgbDecode(v);
+            if (e > 0)
+                image.error[i] = std::nextafter(std::max(srgbDecode(std::min(v + e, 1.0f)) - at,
+                                                         at - srgbDecode(std::max(v - e, 0.0f))),
+                                                1.0f);
+            image.rgb[i] = at;
+        }
     }
-    if (ext == ".exr") {
-        image.error = std::move(fb.error);
+    if (!out.errorMap.empty()) writeErrorMap(out.errorMap, image, fb.pencils, render.tolerance);
+    if (out.ext == ".exr") {
         writeExr(output, image);
     } else {
-        writePng(output, image, bits, linear);
+        image.error.clear();
+        writePng(output, image, out.bits, linear);
     }
     auto t3 = Clock::now();
     double parseS = std::chrono::duration<double>(t1 - t0).count(), writeS = std::chrono::duration<double>(t3 - t2).count();
     if (stats.nonFinitePixels && !quiet)
         std::cerr << "pencil render: " << stats.nonFinitePixels << " channel values were NaN or infinite (written as 0)\n";
-    if (printStats) {
+    if (out.printStats) {
         const SceneFeatures& f = stats.features;
         std::fprintf(stderr,
                      "scene       %llu objects (%llu surfaces, %llu CSG): %llu transparent, %llu refracting, "
@@ -243,8 +289,28 @@ int renderFrame(const std::string& scenePath, const std::string& output, const s
                      static_cast<unsigned long long>(stats.refractionRays), static_cast<unsigned long long>(stats.shadowRays),
                      static_cast<unsigned long long>(stats.intersectionTests), parseS, stats.setupSeconds,
                      stats.traceSeconds, writeS);
+        double pixels = static_cast<double>(fb.width) * fb.height;
+        std::fprintf(stderr, "searches    %.3f per pixel through the scene, %.3f per pixel through given objects\n",
+                     stats.sceneSearches / pixels, stats.listSearches / pixels);
+        if (stats.mode == "pencil") {
+            const PencilStats& p = stats.pencil;
+            std::fprintf(stderr,
+                         "pencils     %llu proven, %llu splits; tolerance %g steps\n"
+                         "hits        %llu from matrices (%llu over the tolerance, then exact), %llu exact on a proven "
+                         "surface, %llu rays to the background, %llu rays traced exactly, %llu pixels retraced\n"
+                         "matrices    %llu transfer, %llu surface\n"
+                         "shadows     %llu volumes clear, %llu with occluders\n",
+                         static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
+                         stats.tolerance, static_cast<unsigned long long>(p.paraxialHits),
+                         static_cast<unsigned long long>(p.paraxialFallbacks), static_cast<unsigned long long>(p.surfaceHits),
+                         static_cast<unsigned long long>(p.backgroundRays), static_cast<unsigned long long>(p.exactRays),
+                         static_cast<unsigned long long>(p.retracedPixels), static_cast<unsigned long long>(p.transferMatrices),
+                         static_cast<unsigned long long>(p.surfaceMatrices),
+                         static_cast<unsigned long long>(p.shadowVolumesClear),
+                         static_cast<unsigned long long>(p.shadowVolumesBlocked));
+        }
     }
-    if (!statsJson.empty()) writeStatsJson(statsJson, stats, parseS, writeS, fb.width, fb.height);
+    if (!out.statsJson.empty()) writeStatsJson(out.statsJson, stats, parseS, writeS, fb.width, fb.height);
     return 0;
 }
 

@@ -74,6 +74,12 @@ add_test(NAME "regions: parts rendered separately assemble bit-identically"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_regions.py --pencil $<TARGET_FILE:pencil>)
 set_tests_properties("regions: parts rendered separately assemble bit-identically" PROPERTIES LABELS regions)
 
+add_test(NAME "pencil: every pixel within its predicted bound of exact tracing; no worse than exact against POV-Ray"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render/check_pencil_bound.py --pencil $<TARGET_FILE:pencil>
+                 --sizes 96x72,200x150)
+set_tests_properties("pencil: every pixel within its predicted bound of exact tracing; no worse than exact against POV-Ray"
+                     PROPERTIES LABELS pencil)
+
 add_test(NAME "render: renderable scenes/tests agree with POV-Ray 3.7"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/render/run_render_golden.py --pencil $<TARGET_FILE:pencil>
                  --dir ${PROJECT_SOURCE_DIR}/scenes/tests --renderable-only)

@@ -1,9 +1,14 @@
 add_library(pencil_tracer
+  src/ErrorBudget.cpp
   src/ExactTracer.cpp
+  src/ParaxialHit.cpp
+  src/PencilTracer.cpp
+  src/PencilVolume.cpp
   src/Primitive.cpp
   src/Quadric.cpp
   src/Render.cpp
   src/SceneGeometry.cpp
+  src/ShadingBound.cpp
   src/SystemMatrix.cpp
 )
 target_include_directories(pencil_tracer PUBLIC include PRIVATE src)

@@ -69,6 +69,10 @@ std::string comparisonTable(const ComparisonResult& r, const ComparisonOptions& 
     s << "  pixels      " << r.pixels << "\n";
     s << "  max diff    " << number(r.maxDiff) << "\n";
     s << "  mean diff   " << number(r.meanDiff) << "\n";
+    s << "  p99.9 diff  " << number(r.p999Diff) << "\n";
+    if (r.boundedChannels)
+        s << "  diff/bound  median " << number(r.boundRatioMedian) << ", p99 " << number(r.boundRatioP99) << ", max "
+          << number(r.boundRatioMax) << " over " << r.boundedChannels << " channels with a predicted bound\n";
     s << "  PSNR        " << (std::isinf(r.psnr) && r.psnr > 0 ? std::string("inf (identical)") : number(r.psnr, "%.2f") + " dB")
       << "\n";
     s << "  within      " << number(100.0 * r.shareWithin(), "%.3f") << " % (" << (r.pixels - r.pixelsWithin) << " of "
@@ -103,6 +107,9 @@ std::string comparisonJson(const ComparisonResult& r, const ComparisonOptions& o
     s << "  \"pixels\": " << r.pixels << ",\n";
     s << "  \"max_diff\": " << jsonNumber(r.maxDiff) << ",\n";
     s << "  \"mean_diff\": " << jsonNumber(r.meanDiff) << ",\n";
+    s << "  \"p999_diff\": " << jsonNumber(r.p999Diff) << ",\n";
+    s << "  \"bound_ratio\": {\"channels\": " << r.boundedChannels << ", \"median\": " << jsonNumber(r.boundRatioMedian)
+      << ", \"p99\": " << jsonNumber(r.boundRatioP99) << ", \"max\": " << jsonNumber(r.boundRatioMax) << "},\n";
     s << "  \"psnr\": " << jsonNumber(r.psnr) << ",\n";
     s << "  \"identical\": " << (identical ? "true" : "false") << ",\n";
     s << "  \"pixels_within\": " << r.pixelsWithin << ",\n";

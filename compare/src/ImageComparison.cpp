@@ -78,6 +78,8 @@ ComparisonResult compareImages(const LinearImage& ours, const LinearImage& ref, 
         return a.y != b.y ? a.y < b.y : a.x < b.x;
     };
     double sum = 0.0, sumSquares = 0.0;
+    std::vector<double> pixelDiffs, ratios;
+    pixelDiffs.reserve(static_cast<std::size_t>(r.pixels));
     std::size_t keep = static_cast<std::size_t>(std::max(o.worstCount, 0));
     for (int y = 0; y < ours.height; ++y) {
         for (int x = 0; x < ours.width; ++x) {
@@ -87,6 +89,7 @@ ComparisonResult compareImages(const LinearImage& ours, const LinearImage& ref, 
             p.y = y;
             p.excess = -kInf;
             bool within = true;
+            double pixelDiff = 0.0;
             for (int c = 0; c < 3; ++c) {
                 p.ours[c] = ours.rgb[i + c];
                 p.ref[c] = ref.rgb[i + c];
@@ -97,10 +100,13 @@ ComparisonResult compareImages(const LinearImage& ours, const LinearImage& ref, 
                 double excess = d - p.allowance[c];
                 p.excess = std::max(p.excess, std::isnan(excess) ? kInf : excess);
                 r.maxDiff = std::max(r.maxDiff, d);
+                pixelDiff = std::max(pixelDiff, d);
+                if (!ours.error.empty() && ours.error[i + c] > 0) ratios.push_back(d / ours.error[i + c]);
                 sum += d;
                 sumSquares += d * d;
             }
             if (within) ++r.pixelsWithin;
+            pixelDiffs.push_back(pixelDiff);
             // The worst few, kept sorted: only a pixel worse than the last kept one moves in. A
             // pixel equal to the reference says nothing, however small its allowance.
             bool differs = p.ours != p.ref || std::isinf(p.excess);
@@ -110,6 +116,17 @@ ComparisonResult compareImages(const LinearImage& ours, const LinearImage& ref, 
             }
         }
     }
+    auto quantile = [](std::vector<double>& v, double q) {
+        if (v.empty()) return 0.0;
+        std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(q * double(v.size() - 1) + 0.5));
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(k), v.end());
+        return v[k];
+    };
+    r.p999Diff = quantile(pixelDiffs, 0.999);
+    r.boundedChannels = static_cast<long>(ratios.size());
+    r.boundRatioMedian = quantile(ratios, 0.5);
+    r.boundRatioP99 = quantile(ratios, 0.99);
+    r.boundRatioMax = quantile(ratios, 1.0);
     double samples = 3.0 * double(r.pixels);
     r.meanDiff = samples > 0 ? sum / samples : 0.0;
     double mse = samples > 0 ? sumSquares / samples : 0.0;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Render regression tests: pencil's exact renderer against the real POV-Ray 3.7.
+"""Render regression tests: pencil's exact renderer (--mode exact) against the real POV-Ray 3.7.
 
 For every scene (default: every *.pov in scenes/render/), render it with `pencil render` and
 with POV-Ray (through `pencil reference`), both 16-bit linear at the same size, and assert:
@@ -142,6 +142,17 @@ def fmt_px(v, maxval):
     return '(%s)' % ','.join('%.5f' % (c / maxval) for c in v)
 
 
+def renderable(pencil, path):
+    """A parser-golden folder also holds error and command-line cases: keep the scenes that
+    parse as they are and contain something to see."""
+    text = open(path, errors='replace').read()
+    if '// expect error' in text or '// args:' in text or '// render: skip' in text:
+        return False
+    r = subprocess.run([pencil, 'parse', os.path.basename(path), '--json'], cwd=os.path.dirname(path),
+                       capture_output=True, text=True)
+    return r.returncode == 0 and '"objects":[]' not in r.stdout
+
+
 def check_scene(scene, args, workdir):
     name = os.path.basename(scene)
     stem = os.path.splitext(name)[0]
@@ -151,7 +162,7 @@ def check_scene(scene, args, workdir):
     ref = os.path.join(out_dir, 'ref.png')
     size = ['-W', str(args.width), '-H', str(args.height), '--bits', '16', '--linear', '--quiet']
 
-    rc, text = run([args.pencil, 'render', scene, '-o', ours] + size, args.timeout)
+    rc, text = run([args.pencil, 'render', scene, '-o', ours, '--mode', 'exact'] + size, args.timeout)
     if rc != 0:
         return False, '%s: pencil render failed (exit %d): %s' % (name, rc, text.strip()[-400:])
     cache = ['--cache-dir', args.cache_dir] if args.cache_dir else []
@@ -256,16 +267,7 @@ def main():
         folder = os.path.abspath(args.dir)
         scenes = sorted(os.path.join(folder, f) for f in os.listdir(folder) if f.endswith('.pov'))
     if args.renderable_only:
-        # A parser-golden folder also holds error and command-line cases: keep the scenes that
-        # parse as they are and contain something to see.
-        def renderable(path):
-            text = open(path, errors='replace').read()
-            if '// expect error' in text or '// args:' in text or '// render: skip' in text:
-                return False
-            r = subprocess.run([args.pencil, 'parse', os.path.basename(path), '--json'], cwd=os.path.dirname(path),
-                               capture_output=True, text=True)
-            return r.returncode == 0 and '"objects":[]' not in r.stdout
-        scenes = [s for s in scenes if renderable(s)]
+        scenes = [s for s in scenes if renderable(args.pencil, s)]
     if not scenes:
         print('no scenes found')
         return 1

@@ -29,7 +29,7 @@ def main():
     with tempfile.TemporaryDirectory(prefix="pencil-anim-") as tmp:
         whole = os.path.join(tmp, "whole")
         os.makedirs(whole)
-        r = subprocess.run([pencil, "render", scene, "-o", os.path.join(whole, "orbit.png"), *frames, *size,
+        r = subprocess.run([pencil, "render", scene, "-o", os.path.join(whole, "orbit.png"), "--mode", "exact", *frames, *size,
                             "--bits", "16", "--linear", "--quiet"], capture_output=True, text=True)
         names = sorted(os.listdir(whole))
         want = [f"orbit{n:02d}.png" for n in range(1, 13)]
@@ -54,7 +54,7 @@ def main():
         if parallel:
             split = os.path.join(tmp, "split")
             os.makedirs(split)
-            cmd = (f"'{pencil}' render '{scene}' -o '{split}/orbit.png' {' '.join(frames)} +SF{{}} +EF{{}} "
+            cmd = (f"'{pencil}' render '{scene}' -o '{split}/orbit.png' --mode exact {' '.join(frames)} +SF{{}} +EF{{}} "
                    f"{' '.join(size)} --bits 16 --linear --quiet")
             r = subprocess.run([parallel, "-j2", cmd, ":::"] + [str(n) for n in range(1, 13)], capture_output=True,
                                text=True)

@@ -139,11 +139,11 @@ Rgb ExactTracer::combine(const SurfaceResponse& r, const Rgb* colours) {
 
 SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weight, int level,
                                      const InteriorStack& interiors, const ShadowHints& hints, RayCounters& counters,
-                                     std::vector<Hit>& scratch) const {
+                                     std::vector<Hit>& scratch, const Vec3* givenNormal) const {
     SurfaceResponse response;
     const Primitive& prim = *hit.primitive;
     if (!prim.texture) return response;
-    const Vec3 normal = facingNormal(hit, ray);
+    const Vec3 normal = givenNormal ? *givenNormal : facingNormal(hit, ray);
     const Finish& finish = prim.texture->finish;
     const Colour C = pigmentAt(prim.texture->pigment, hit.point);
     const Rgb rgb = C.rgb();

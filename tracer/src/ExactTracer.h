@@ -74,9 +74,11 @@ public:
     Rgb trace(const Ray& ray, double weight, int level, const InteriorStack& interiors, bool continued,
               RayCounters& counters, std::vector<Hit>& scratch) const;
 
-    // The surface's response at a hit found for `ray` (level already counts this hit).
+    // The surface's response at a hit found for `ray` (level already counts this hit); a
+    // given normal (facing the ray) replaces the primitive's own at the hit point.
     SurfaceResponse respond(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
-                            const ShadowHints& hints, RayCounters& counters, std::vector<Hit>& scratch) const;
+                            const ShadowHints& hints, RayCounters& counters, std::vector<Hit>& scratch,
+                            const Vec3* normal = nullptr) const;
     // local + sum of coefficient * colour^(1/exponent) over the secondary rays' colours.
     static Rgb combine(const SurfaceResponse& response, const Rgb* colours);
 

@@ -49,6 +49,7 @@ struct Primitive {
     const Texture* texture = nullptr;
     const Interior* interior = nullptr;
     int order = 0; // the top-level object's place in the scene: breaks exact ties between surfaces
+    const Primitive* top = nullptr; // the top-level object this primitive belongs to (itself if top-level)
 
     // Geometry. Sphere: world centre/radius. Ellipsoid: object centre/radius + transform.
     Vec3 centre = Vec3::Zero();

@@ -1,9 +1,10 @@
-// The exact renderer's driver: camera rays at pixel centres (POV-Ray's perspective camera
-// without anti-aliasing), 32x32 tiles spread over the cores with oneTBB. Pixels are independent,
-// so the image is bit-identical for any thread count.
+// The renderers' driver: camera rays at pixel centres (POV-Ray's perspective camera without
+// anti-aliasing), tiles spread over the cores with oneTBB. Tiles are independent (a pencil
+// never crosses a tile), so the image is bit-identical for any thread count.
 #include "pencil/tracer/Render.h"
 
 #include "ExactTracer.h"
+#include "PencilTracer.h"
 
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
@@ -85,82 +86,171 @@ SceneFeatures analyseScene(const Scene& scene) {
     return f;
 }
 
-Framebuffer renderExact(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+void PencilStats::add(const PencilStats& o) {
+    pencils += o.pencils;
+    splits += o.splits;
+    exactRays += o.exactRays;
+    surfaceHits += o.surfaceHits;
+    paraxialHits += o.paraxialHits;
+    paraxialFallbacks += o.paraxialFallbacks;
+    backgroundRays += o.backgroundRays;
+    shadowVolumesClear += o.shadowVolumesClear;
+    shadowVolumesBlocked += o.shadowVolumesBlocked;
+    transferMatrices += o.transferMatrices;
+    surfaceMatrices += o.surfaceMatrices;
+    retracedPixels += o.retracedPixels;
+}
+
+namespace {
+
+// One driver for both modes: tiles over the cores, a camera ray per pixel centre (POV-Ray's
+// perspective camera without anti-aliasing), then the scene's gamma map.
+Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats* stats, bool pencilMode) {
     auto t0 = Clock::now();
     exact::SceneGeometry geometry(scene);
     exact::ExactTracer tracer(scene, geometry);
+    const Settings& st = scene.settings;
+    double effective = st.versionSet ? st.languageVersion : 3.62;
+    const bool noGamma = !st.assumedGamma && effective < 3.7;
+    const double gamma = st.assumedGamma.value_or(1.0);
+    pencils::ErrorBudget budget(options.tolerance, gamma, noGamma);
+    pencils::PencilTracer pencilTracer(scene, geometry, tracer, budget, options.tolerance > 0.0);
     auto t1 = Clock::now();
 
     Framebuffer fb;
     fb.width = options.width;
     fb.height = options.height;
+    fb.noGamma = noGamma;
     const std::size_t pixels = static_cast<std::size_t>(fb.width) * fb.height;
     fb.rgb.assign(pixels * 3, 0.0f);
     fb.error.assign(pixels * 3, 0.0f); // exact ray tracing: no approximation error
+    if (pencilMode) fb.pencils.assign(pixels, 0);
 
     std::unique_ptr<tbb::global_control> limit;
     if (options.threads > 0)
         limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, options.threads);
 
     const Camera& cam = scene.camera;
-    constexpr int kTile = 32;
+    // Pencil mode: each tile is one camera pencil, split where its topology cannot be proven.
+    const int kTile = pencilMode ? 16 : 32;
     const int tilesX = (fb.width + kTile - 1) / kTile, tilesY = (fb.height + kTile - 1) / kTile;
     ProgressBar progress(options.progress, tilesX * tilesY);
-    tbb::enumerable_thread_specific<exact::RayCounters> counters;
-    tbb::enumerable_thread_specific<std::vector<exact::Hit>> scratch;
+    tbb::enumerable_thread_specific<pencils::PencilContext> contexts;
     std::atomic<std::uint64_t> nonFinite{0};
 
     const int rx0 = std::max(0, options.x0), ry0 = std::max(0, options.y0);
     const int rx1 = options.x1 < 0 ? fb.width : std::min(fb.width, options.x1);
     const int ry1 = options.y1 < 0 ? fb.height : std::min(fb.height, options.y1);
-    tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
-        exact::RayCounters& c = counters.local();
-        std::vector<exact::Hit>& s = scratch.local();
-        int tx = tile % tilesX, ty = tile / tilesX;
-        for (int py = std::max(ry0, ty * kTile); py < std::min(ry1, (ty + 1) * kTile); ++py) {
-            for (int px = std::max(rx0, tx * kTile); px < std::min(rx1, (tx + 1) * kTile); ++px) {
-                double x0 = (px + 0.5) / fb.width - 0.5;
-                double y0 = 0.5 - (py + 0.5) / fb.height;
-                exact::Ray ray{cam.position, (cam.direction + x0 * cam.right + y0 * cam.up).normalized()};
-                ++c.camera;
-                Rgb colour = tracer.trace(ray, 1.0, 0, exact::InteriorStack{}, false, c, s);
-                float* out = &fb.rgb[(static_cast<std::size_t>(py) * fb.width + px) * 3];
-                for (int k = 0; k < 3; ++k) {
-                    if (std::isfinite(colour[k])) {
-                        out[k] = static_cast<float>(colour[k]);
-                    } else {
-                        out[k] = 0.0f;
-                        ++nonFinite;
-                    }
-                }
+    auto cameraRay = [&](int px, int py) {
+        double x0 = (px + 0.5) / fb.width - 0.5;
+        double y0 = 0.5 - (py + 0.5) / fb.height;
+        return exact::Ray{cam.position, (cam.direction + x0 * cam.right + y0 * cam.up).normalized()};
+    };
+    auto store = [&](int px, int py, const Rgb& colour, const Rgb& error) {
+        std::size_t at = (static_cast<std::size_t>(py) * fb.width + px) * 3;
+        for (int k = 0; k < 3; ++k) {
+            if (std::isfinite(colour[k]) && std::isfinite(error[k])) {
+                fb.rgb[at + k] = static_cast<float>(colour[k]);
+                // Rounded up so that the stored float still bounds the error.
+                fb.error[at + k] = std::nextafter(static_cast<float>(error[k]), INFINITY) * (error[k] > 0);
+            } else {
+                fb.rgb[at + k] = 0.0f;
+                ++nonFinite;
             }
+        }
+    };
+    tbb::parallel_for(0, tilesX * tilesY, [&](int tile) {
+        pencils::PencilContext& ctx = contexts.local();
+        int tx = tile % tilesX, ty = tile / tilesX;
+        const int xa = std::max(rx0, tx * kTile), xb = std::min(rx1, (tx + 1) * kTile);
+        const int ya = std::max(ry0, ty * kTile), yb = std::min(ry1, (ty + 1) * kTile);
+        if (xa >= xb || ya >= yb) {
+            progress.step();
+            return;
+        }
+        if (!pencilMode) {
+            for (int py = ya; py < yb; ++py)
+                for (int px = xa; px < xb; ++px) {
+                    ++ctx.rays.camera;
+                    store(px, py, tracer.trace(cameraRay(px, py), 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch),
+                          Rgb::Zero());
+                }
+            progress.step();
+            return;
+        }
+        // The whole tile is one camera pencil even where the region cuts it, so that a part of
+        // the image is bit-identical to the same pixels of the whole.
+        std::vector<pencils::PencilRay> rays;
+        for (int py = ty * kTile; py < std::min(fb.height, (ty + 1) * kTile); ++py)
+            for (int px = tx * kTile; px < std::min(fb.width, (tx + 1) * kTile); ++px)
+                rays.push_back(pencils::PencilRay{cameraRay(px, py), 1.0, static_cast<int>(rays.size()), px, py, Rgb::Ones()});
+        ctx.rays.camera += rays.size();
+        ctx.pencilIds = fb.pencils.data();
+        ctx.imageWidth = fb.width;
+        // Pencil ids: unique per tile, so that the picture does not depend on the threads.
+        ctx.nextPencilId = static_cast<std::uint32_t>(tile) * 1024u + 1u;
+        std::vector<Rgb> colour(rays.size()), error(rays.size());
+        std::vector<pencils::PencilRay> work = rays;
+        pencilTracer.trace(work, 0, exact::InteriorStack{}, false, nullptr, true, colour.data(), error.data(), ctx);
+        for (const pencils::PencilRay& r : rays) {
+            if (r.px < xa || r.px >= xb || r.py < ya || r.py >= yb) {
+                fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
+                continue;
+            }
+            Rgb c = colour[r.slot], e = error[r.slot];
+            // The bounds of a pixel's approximations add up; over the tolerance, trace it exactly.
+            if (!budget.within(c, e)) {
+                c = tracer.trace(r.ray, 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch);
+                e = Rgb::Zero();
+                fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
+                ++ctx.stats.retracedPixels;
+            }
+            store(r.px, r.py, c, e);
         }
         progress.step();
     });
     auto t2 = Clock::now();
 
-    // How the working values map to linear light for the image file (POV-Ray's gamma modes).
-    const Settings& st = scene.settings;
-    double effective = st.versionSet ? st.languageVersion : 3.62;
-    fb.noGamma = !st.assumedGamma && effective < 3.7;
-    double gamma = st.assumedGamma.value_or(1.0);
+    // How the working values map to linear light for the image file (POV-Ray's gamma modes);
+    // an error bound e around v maps to the larger of its two sides.
     if (!fb.noGamma && std::abs(gamma - 1.0) > 1e-12)
-        for (float& v : fb.rgb) v = v > 0 ? static_cast<float>(std::pow(static_cast<double>(v), gamma)) : v;
+        for (std::size_t i = 0; i < fb.rgb.size(); ++i) {
+            double v = fb.rgb[i], e = fb.error[i];
+            auto map = [gamma](double x) { return x > 0 ? std::pow(x, gamma) : x; };
+            double at = map(v);
+            if (e > 0) fb.error[i] = static_cast<float>(std::max(map(v + e) - at, at - map(std::max(v - e, 0.0))) * (1 + 1e-6));
+            fb.rgb[i] = static_cast<float>(at);
+        }
 
     if (stats) {
         stats->features = analyseScene(scene);
-        for (const auto& c : counters) {
-            stats->cameraRays += c.camera;
-            stats->reflectionRays += c.reflection;
-            stats->refractionRays += c.refraction;
-            stats->shadowRays += c.shadow;
-            stats->intersectionTests += c.tests;
+        stats->mode = pencilMode ? "pencil" : "exact";
+        stats->tolerance = pencilMode ? options.tolerance : 0.0;
+        for (const auto& c : contexts) {
+            stats->cameraRays += c.rays.camera;
+            stats->reflectionRays += c.rays.reflection;
+            stats->refractionRays += c.rays.refraction;
+            stats->shadowRays += c.rays.shadow;
+            stats->intersectionTests += c.rays.tests;
+            stats->sceneSearches += c.rays.sceneSearches;
+            stats->listSearches += c.rays.listSearches;
+            stats->pencil.add(c.stats);
         }
         stats->nonFinitePixels = nonFinite;
         stats->setupSeconds = std::chrono::duration<double>(t1 - t0).count();
         stats->traceSeconds = std::chrono::duration<double>(t2 - t1).count();
     }
     return fb;
+}
+
+} // namespace
+
+Framebuffer renderExact(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+    return render(scene, options, stats, false);
+}
+
+Framebuffer renderPencil(const Scene& scene, const RenderOptions& options, RenderStats* stats) {
+    return render(scene, options, stats, true);
 }
 
 } // namespace pencil

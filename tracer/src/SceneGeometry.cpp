@@ -170,7 +170,9 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert) {
 SceneGeometry::SceneGeometry(const Scene& scene) {
     std::vector<const Primitive*> bounded;
     for (const auto& o : scene.objects) {
+        std::size_t first = store_.size();
         const Primitive* p = build(*o, false);
+        for (std::size_t i = first; i < store_.size(); ++i) store_[i].top = p;
         ++order_;
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);
@@ -228,6 +230,7 @@ void SceneGeometry::consider(const Primitive& p, const Ray& ray, bool shadowRay,
 
 bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit& best, std::vector<Hit>& scratch,
                             RayCounters& counters) const {
+    ++counters.sceneSearches;
     double closest = maxDepth;
     bool found = false;
     for (const Primitive* p : unbounded_) consider(*p, ray, shadowRay, closest, best, found, scratch, counters);
@@ -252,6 +255,7 @@ bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit
 
 bool SceneGeometry::nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth,
                                  bool shadowRay, Hit& best, std::vector<Hit>& scratch, RayCounters& counters) const {
+    ++counters.listSearches;
     double closest = maxDepth;
     bool found = false;
     for (const Primitive* p : objects) consider(*p, ray, shadowRay, closest, best, found, scratch, counters);

@@ -10,6 +10,7 @@ namespace pencil::exact {
 
 struct RayCounters {
     std::uint64_t camera = 0, reflection = 0, refraction = 0, shadow = 0, tests = 0;
+    std::uint64_t sceneSearches = 0, listSearches = 0; // nearest-hit searches: whole scene, given lists
 };
 
 class SceneGeometry {
@@ -29,6 +30,8 @@ public:
     // Every top-level object whose bounds may meet `volume` (a conservative test), appended to
     // `out`; objects with no_shadow are left out for shadow volumes. Returns false, with `out`
     // incomplete, as soon as more than `limit` were found.
+    // (Volume provides mayMeet(box), mayMeetBall(centre, radius), mayMeetUnbounded(primitive)
+    // and mayMeetObject(volume, primitive) is found by argument-dependent lookup.)
     template <class Volume>
     bool objectsMeeting(const Volume& volume, bool shadowRay, std::size_t limit, std::vector<const Primitive*>& out) const;
 
@@ -68,7 +71,7 @@ bool SceneGeometry::objectsMeeting(const Volume& volume, bool shadowRay, std::si
         if (n.left < 0) {
             for (int i = n.first; i < n.first + n.count; ++i) {
                 const Primitive* p = ordered_[i];
-                if ((shadowRay && p->noShadow) || !volume.mayMeet(p->bounds)) continue;
+                if ((shadowRay && p->noShadow) || !mayMeetObject(volume, *p)) continue;
                 out.push_back(p);
                 if (out.size() > limit) return false;
             }

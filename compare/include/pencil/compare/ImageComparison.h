@@ -32,6 +32,12 @@ struct ComparisonResult {
     double meanDiff = 0.0;    // mean |ours - ref| over all channels
     double psnr = 0.0;        // dB, peak 1.0, over all channels; +inf when identical
     bool usedErrorChannels = false;
+    double p999Diff = 0.0;    // 99.9th percentile over pixels of the largest channel |ours - ref|
+    // How the differences compare with the predicted bounds (error channels): over the channels
+    // whose bound is positive, |ours - ref| / bound at the median, the 99th percentile and the
+    // maximum (a real prediction sits below 1 with little to spare; a padded one far below).
+    long boundedChannels = 0;
+    double boundRatioMedian = 0.0, boundRatioP99 = 0.0, boundRatioMax = 0.0;
     std::vector<PixelDifference> worst; // by excess, largest first (ties: row-major order); pixels
                                         // equal to the reference are not listed
 

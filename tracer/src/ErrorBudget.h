@@ -1,0 +1,35 @@
+#pragma once
+// The tolerance of pencil mode, stated in steps of the 8-bit output (T = 0.5: invisible in an
+// 8-bit PNG), turned into a test on a working-space value and its error bound. The output may
+// be written sRGB-encoded or linear, so a bound passes only if it stays within T steps in both.
+#include "pencil/parser/Scene.h"
+
+#include <array>
+
+namespace pencil::pencils {
+
+class ErrorBudget {
+public:
+    // gamma: the scene's assumed_gamma map to linear light (v^gamma), or the legacy map of
+    // scenes without gamma handling (their values are written as they are).
+    ErrorBudget(double tolerance, double gamma, bool legacy);
+
+    // Steps of the 8-bit output that an error `e` around the value `v` can move a channel by.
+    double steps(double v, double e) const;
+    bool within(const Rgb& value, const Rgb& error) const {
+        for (int k = 0; k < 3; ++k)
+            if (error[k] > 0.0 && steps(value[k], error[k]) > tolerance_) return false;
+        return true;
+    }
+    double tolerance() const { return tolerance_; }
+
+private:
+    double tolerance_, gamma_;
+    bool legacy_, identity_;
+    // Upper bounds of the sRGB encoding's slope on [i/1024, (i+1)/1024): the slope falls with
+    // the value, so its value at the bin's start.
+    std::array<double, 1025> slope_{};
+    double toLinear(double v) const;
+};
+
+} // namespace pencil::pencils

@@ -1,0 +1,448 @@
+#include "PencilTracer.h"
+
+#include "ParaxialHit.h"
+#include "PencilVolume.h"
+#include "ShadingBound.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pencil::pencils {
+
+namespace {
+
+using exact::Hit;
+using exact::PrimitiveKind;
+using exact::SecondaryRay;
+
+// Sets this small are traced ray by ray: a proof would cost more than it saves.
+constexpr std::size_t kExactSet = 16;
+// Candidate objects looked at before a set counts as too busy to prove.
+constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
+
+bool convexSimple(const Primitive& p) {
+    return p.clips.empty() &&
+           (p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Ellipsoid || p.kind == PrimitiveKind::Plane);
+}
+
+// Rays leaving a convex surface outward cannot meet it again (beyond the depth tolerances).
+bool departs(const Primitive& p, const std::vector<PencilRay>& rays) {
+    if (!convexSimple(p)) return false;
+    if (p.kind == PrimitiveKind::Plane) return true;
+    for (const PencilRay& r : rays) {
+        Vec3 o = r.ray.origin, d = r.ray.direction;
+        if (p.kind == PrimitiveKind::Ellipsoid) {
+            o = p.transform.inverse.block<3, 3>(0, 0) * o + p.transform.inverse.block<3, 1>(0, 3);
+            d = p.transform.inverse.block<3, 3>(0, 0) * d;
+        }
+        if ((o - p.centre).dot(d) <= 0.0) return false;
+    }
+    return true;
+}
+
+// Every hit is on the outside of a convex surface (its facing normal is the outward one), so
+// that a shadow ray leaving it toward a light on that side cannot meet it again. A plane has
+// no inside: a ray leaving it never returns.
+bool seenFromOutside(const Primitive& p, const std::vector<PencilRay>& rays, const std::vector<Hit>& hits,
+                     const std::vector<char>& state) {
+    if (!convexSimple(p)) return false;
+    if (p.kind == PrimitiveKind::Plane) return true;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        if (!state[i]) continue;
+        Vec3 q = hits[i].point, d = rays[i].ray.direction;
+        if (p.kind == PrimitiveKind::Ellipsoid) {
+            q = p.transform.inverse.block<3, 3>(0, 0) * q + p.transform.inverse.block<3, 1>(0, 3);
+            d = p.transform.inverse.block<3, 3>(0, 0) * d;
+        }
+        if ((q - p.centre).dot(d) >= 0.0) return false;
+    }
+    return true;
+}
+
+// A surface that sends no rays on: no reflection and nothing to see through.
+bool sendsNoRays(const Primitive& p) {
+    if (!p.texture) return true;
+    const Finish& f = p.texture->finish;
+    return (f.reflectionMax == 0.0).all() && (f.reflectionMin == 0.0).all() && !p.texture->pigment.hasTransparency();
+}
+
+// The checker pigment is the same for every point of the surface within `radius` of `point`.
+// On a plane (`planeNormal` non-null) those points stay in the plane, so a pigment coordinate
+// varies only along the row of the pigment's inverse map projected onto the plane.
+bool pigmentConstantNear(const Pigment& pigment, const Vec3& point, double radius, const Vec3* planeNormal) {
+    if (pigment.kind == Pigment::Kind::Solid) return true;
+    const auto& inv = pigment.transform.inverse;
+    Vec3 q = inv.block<3, 3>(0, 0) * point + inv.block<3, 1>(0, 3);
+    for (int k = 0; k < 3; ++k) {
+        Vec3 row = inv.block<1, 3>(k, 0).transpose();
+        if (planeNormal) row -= row.dot(*planeNormal) * *planeNormal;
+        double r = row.norm() * radius + 1e-13 * (1.0 + std::abs(q[k]) + inv.block<1, 3>(k, 0).norm() * point.norm());
+        double v = q[k] + exact::kEpsilon;
+        double distance = std::min(v - std::floor(v), std::ceil(v) - v);
+        if (distance <= r) return false;
+    }
+    return true;
+}
+
+// |x^(1/E) - y^(1/E)| for y within e of x, channel by channel.
+Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
+    if (exponent == 1.0) return e;
+    Rgb out;
+    for (int k = 0; k < 3; ++k) {
+        double p = 1.0 / exponent, v = std::max(x[k], 0.0);
+        double at = std::pow(v, p);
+        out[k] = std::max(std::pow(v + e[k], p) - at, at - std::pow(std::max(v - e[k], 0.0), p));
+    }
+    return out;
+}
+
+} // namespace
+
+PencilTracer::PencilTracer(const Scene& scene, const exact::SceneGeometry& geometry, const exact::ExactTracer& tracer,
+                           const ErrorBudget& budget, bool paraxial)
+    : scene_(scene), geometry_(geometry), tracer_(tracer), budget_(budget), paraxial_(paraxial) {}
+
+void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, const InteriorStack& interiors,
+                                bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    for (const PencilRay& r : rays) {
+        colour[r.slot] = tracer_.trace(r.ray, r.weight, level, interiors, continued, ctx.rays, ctx.scratch);
+        error[r.slot] = Rgb::Zero();
+        ++ctx.stats.exactRays;
+    }
+}
+
+void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+                         const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    // TraceRay's cut-offs, ray by ray: black past max_trace_level or below adc_bailout.
+    const Settings& st = scene_.settings;
+    std::vector<PencilRay> live;
+    live.reserve(rays.size());
+    for (const PencilRay& r : rays) {
+        if (level >= st.maxTraceLevel || r.weight < st.adcBailout) {
+            colour[r.slot] = Rgb::Zero();
+            error[r.slot] = Rgb::Zero();
+        } else {
+            live.push_back(r);
+        }
+    }
+    if (live.empty()) return;
+    if (live.size() <= kExactSet) return traceExactly(live, level, interiors, continued, colour, error, ctx);
+
+    std::vector<Ray> plain;
+    plain.reserve(live.size());
+    for (const PencilRay& r : live) plain.push_back(r.ray);
+    RayCone cone;
+    if (!coneOfRays(plain, cone)) return split(live, level, interiors, continued, from, camera, colour, error, ctx);
+    // The central ray finds the surface to prove; then every other object must be out of reach.
+    std::size_t central = 0;
+    double best = -2.0;
+    for (std::size_t i = 0; i < live.size(); ++i) {
+        double c = live[i].ray.direction.dot(cone.axis);
+        if (c > best) {
+            best = c;
+            central = i;
+        }
+    }
+    exact::Hit hit;
+    if (!geometry_.nearest(live[central].ray, exact::kBoundHuge, false, hit, ctx.scratch, ctx.rays)) {
+        // Nothing along the central ray: provably nothing along any, or split.
+        std::vector<const Primitive*> near;
+        bool complete = geometry_.objectsMeeting(cone, false, kCandidateLimit, near);
+        if (complete && from && departs(*from, live)) near.erase(std::remove(near.begin(), near.end(), from), near.end());
+        if (!complete || !near.empty()) return split(live, level, interiors, continued, from, camera, colour, error, ctx);
+        markPencil(live, camera, ctx);
+        for (const PencilRay& r : live) {
+            colour[r.slot] = tracer_.background();
+            error[r.slot] = Rgb::Zero();
+        }
+        ctx.stats.backgroundRays += live.size();
+        return;
+    }
+    if (!shadeOn(*hit.primitive->top, cone, live, level, interiors, continued, from, camera, colour, error, ctx))
+        split(live, level, interiors, continued, from, camera, colour, error, ctx);
+}
+
+void PencilTracer::markPencil(const std::vector<PencilRay>& rays, bool camera, PencilContext& ctx) const {
+    ++ctx.stats.pencils;
+    if (!camera || !ctx.pencilIds) return;
+    std::uint32_t id = ctx.nextPencilId++;
+    for (const PencilRay& r : rays) ctx.pencilIds[static_cast<std::size_t>(r.py) * ctx.imageWidth + r.px] = id;
+}
+
+bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitive& surface, const Primitive* from,
+                              const std::vector<PencilRay>& rays) const {
+    RayCone reach = cone;
+    reach.length = cone.setBack + length * (1.0 + 1e-9) + 1e-9;
+    std::vector<const Primitive*> near;
+    if (!geometry_.objectsMeeting(reach, false, kCandidateLimit, near)) return false;
+    bool fromDeparts = from && from != &surface && departs(*from, rays);
+    for (const Primitive* p : near)
+        if (p != &surface && !(fromDeparts && p == from)) return false;
+    return true;
+}
+
+void PencilTracer::split(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+                         const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    int x0 = rays[0].px, x1 = x0, y0 = rays[0].py, y1 = y0;
+    for (const PencilRay& r : rays) {
+        x0 = std::min(x0, r.px);
+        x1 = std::max(x1, r.px);
+        y0 = std::min(y0, r.py);
+        y1 = std::max(y1, r.py);
+    }
+    if (x0 == x1 && y0 == y1) return traceExactly(rays, level, interiors, continued, colour, error, ctx);
+    ++ctx.stats.splits;
+    bool alongX = x1 - x0 >= y1 - y0;
+    int mid = alongX ? (x0 + x1) / 2 : (y0 + y1) / 2;
+    std::vector<PencilRay> first, second;
+    for (const PencilRay& r : rays) ((alongX ? r.px : r.py) <= mid ? first : second).push_back(r);
+    trace(first, level, interiors, continued, from, camera, colour, error, ctx);
+    trace(second, level, interiors, continued, from, camera, colour, error, ctx);
+}
+
+bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,
+                           const InteriorStack& interiors, bool continued, const Primitive* from, bool camera,
+                           Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    const int levelHere = continued ? level : level + 1;
+    const std::size_t n = rays.size();
+    const std::vector<const Primitive*> only{&surface};
+    if (from == &surface && departs(surface, rays)) return false;
+
+    // A bounded surface: nothing else may lie in the cone before its far side.
+    if (!surface.bounds.infinite()) {
+        bool ball = surface.kind == PrimitiveKind::Sphere && surface.clips.empty();
+        Vec3 c = ball ? surface.centre : Vec3(0.5 * (surface.bounds.min + surface.bounds.max));
+        double r = ball ? surface.radius : 0.5 * (surface.bounds.max - surface.bounds.min).norm();
+        double far = (c - cone.apex).dot(cone.axis) + r - cone.setBack;
+        if (!outOfReach(cone, std::max(far, 0.0), surface, from, rays)) return false;
+    }
+
+    // A plane: its depth along each ray is a closed form, so prove before computing hits.
+    bool proven = false;
+    if (surface.kind == PrimitiveKind::Plane && surface.clips.empty()) {
+        double farthest = 0.0;
+        for (const PencilRay& r : rays) {
+            double nd = surface.normal.dot(r.ray.direction);
+            double t = -(surface.normal.dot(r.ray.origin) + surface.planeD) / nd;
+            if (!(std::abs(nd) >= exact::kEpsilon && t >= exact::kDepthTolerance && t <= exact::kMaxDistance)) return false;
+            farthest = std::max(farthest, t);
+        }
+        if (!outOfReach(cone, farthest, surface, from, rays)) return false;
+        proven = true;
+    }
+
+    // Hits: from the system matrices of small sub-pencils (4x4 pixels, each about its own
+    // axial ray) where the linear model holds, else exact on the one surface.
+    const bool paraxial = paraxial_ && sendsNoRays(surface) && paraxialQuadric(surface).has_value();
+    const double k = interiors.empty() ? 1.0 : interiors.back()->ior;
+    std::vector<Hit> hits(n);
+    std::vector<ParaxialPrediction> predicted(n);
+    std::vector<char> state(n, 0); // 0 no hit, 1 exact hit, 2 predicted
+    auto exactHit = [&](std::size_t i) {
+        ++ctx.stats.surfaceHits;
+        state[i] = geometry_.nearestAmong(only, rays[i].ray, exact::kBoundHuge, false, hits[i], ctx.scratch, ctx.rays) ? 1 : 0;
+    };
+    if (paraxial) {
+        std::vector<std::size_t> order(n);
+        for (std::size_t i = 0; i < n; ++i) order[i] = i;
+        auto block = [&](std::size_t i) { return std::make_pair(rays[i].py >> 2, rays[i].px >> 2); };
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return block(a) < block(b); });
+        for (std::size_t first = 0; first < n;) {
+            std::size_t last = first;
+            while (last < n && block(order[last]) == block(order[first])) ++last;
+            // The sub-pencil's axial ray: the one nearest its mean direction.
+            Vec3 mean = Vec3::Zero();
+            for (std::size_t j = first; j < last; ++j) mean += rays[order[j]].ray.direction;
+            std::size_t axial = order[first];
+            double best = -INFINITY;
+            for (std::size_t j = first; j < last; ++j) {
+                double c = rays[order[j]].ray.direction.dot(mean);
+                if (c > best) {
+                    best = c;
+                    axial = order[j];
+                }
+            }
+            exactHit(axial);
+            ParaxialSurface model;
+            bool ok = state[axial] == 1 && last - first > 1 && model.build(surface, rays[axial].ray, hits[axial], k);
+            if (ok) {
+                ++ctx.stats.transferMatrices;
+                ++ctx.stats.surfaceMatrices;
+            }
+            for (std::size_t j = first; j < last; ++j) {
+                std::size_t i = order[j];
+                if (i == axial) continue;
+                if (ok && model.predict(rays[i].ray, predicted[i])) {
+                    state[i] = 2;
+                    hits[i] = Hit{(predicted[i].point - rays[i].ray.origin).dot(rays[i].ray.direction), predicted[i].point,
+                                  &surface, 0};
+                } else {
+                    exactHit(i);
+                }
+            }
+            first = last;
+        }
+    } else {
+        for (std::size_t i = 0; i < n; ++i) exactHit(i);
+    }
+    // Every ray must meet the surface; an unbounded one is proven now, up to the farthest hit.
+    double farthest = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!state[i]) return false;
+        farthest = std::max(farthest, (hits[i].point - rays[i].ray.origin).norm() +
+                                          (state[i] == 2 ? predicted[i].pointError : 0.0));
+    }
+    if (!proven && surface.bounds.infinite() && !outOfReach(cone, farthest, surface, from, rays)) return false;
+    markPencil(rays, camera, ctx);
+
+    // Shadow volumes of all shaded points toward each light.
+    Vec3 centre = Vec3::Zero();
+    int shaded = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (state[i]) {
+            centre += hits[i].point;
+            ++shaded;
+        }
+    exact::ShadowHints hints;
+    std::vector<const Primitive*> occluders;
+    bool occludersComplete = true, allClear = true;
+    if (shaded) {
+        centre /= shaded;
+        double radius = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+            if (state[i]) radius = std::max(radius, (hits[i].point - centre).norm() + (state[i] == 2 ? predicted[i].pointError : 0.0));
+        radius = radius * (1.0 + 1e-9) + 1e-12;
+        const bool outside = seenFromOutside(surface, rays, hits, state);
+        for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
+            const LightSource& light = scene_.lights[li];
+            if (light.shadowless) continue;
+            bool clear = false;
+            std::vector<const Primitive*> found;
+            bool complete = false;
+            if (li < 64) {
+                if (light.parallel) {
+                    Vec3 toLight = -(light.pointAt - light.position).normalized();
+                    ShadowCapsule capsule{centre, toLight, (light.position - centre).dot(toLight) + radius, radius};
+                    complete = geometry_.objectsMeeting(capsule, true, kOccluderLimit, found);
+                } else {
+                    RayCone cone;
+                    if (shadowCone(light.position, centre, radius, cone))
+                        complete = geometry_.objectsMeeting(cone, true, kOccluderLimit, found);
+                }
+                // A convex surface seen from outside does not shadow its own lit side.
+                if (complete && outside) found.erase(std::remove(found.begin(), found.end(), &surface), found.end());
+                clear = complete && found.empty();
+            }
+            if (clear) {
+                hints.clearLights |= std::uint64_t(1) << li;
+                ++ctx.stats.shadowVolumesClear;
+            } else {
+                allClear = false;
+                ++ctx.stats.shadowVolumesBlocked;
+                occludersComplete = occludersComplete && complete;
+                for (const Primitive* p : found)
+                    if (std::find(occluders.begin(), occluders.end(), p) == occluders.end()) occluders.push_back(p);
+            }
+        }
+        if (occludersComplete) hints.occluders = &occluders;
+    }
+
+    // Local shading; predicted hits must keep every approximation within the tolerance.
+    // Responses of the rays hit exactly (only those can send rays on), by ray.
+    std::vector<exact::SurfaceResponse> responses;
+    std::vector<int> responseOf(n, -1);
+    for (std::size_t i = 0; i < n; ++i) {
+        const PencilRay& r = rays[i];
+        if (state[i] == 2) {
+            const ParaxialPrediction& p = predicted[i];
+            const Texture& tex = *surface.texture;
+            Rgb bound, local;
+            bool ok = allClear && pigmentConstantNear(tex.pigment, p.point, p.pointError,
+                                                      surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr);
+            if (ok) {
+                local = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch,
+                                        &p.normal)
+                            .local;
+                Colour c = exact::pigmentAt(tex.pigment, p.point);
+                ok = lightingErrorBound(scene_.lights, tex.finish, c.rgb(), 1.0,
+                                        ShadingPoint{p.point, p.normal, r.ray.direction, p.pointError, p.normalError},
+                                        bound) &&
+                     budget_.within(Rgb(r.path * local), Rgb(r.path * bound));
+            }
+            if (ok) {
+                colour[r.slot] = local;
+                error[r.slot] = bound;
+                ++ctx.stats.paraxialHits;
+                state[i] = 3; // done
+                continue;
+            }
+            ++ctx.stats.paraxialFallbacks;
+            exactHit(i);
+            if (!state[i]) { // cannot happen for a proven prediction; stay exact if it does
+                colour[r.slot] = tracer_.trace(r.ray, r.weight, level, interiors, continued, ctx.rays, ctx.scratch);
+                error[r.slot] = Rgb::Zero();
+                continue;
+            }
+        }
+        exact::SurfaceResponse resp =
+            tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch);
+        if (resp.count == 0) {
+            colour[r.slot] = resp.local;
+            error[r.slot] = Rgb::Zero();
+            continue;
+        }
+        responseOf[i] = static_cast<int>(responses.size());
+        responses.push_back(resp);
+    }
+
+    // The rays the surface sends on, in sets of one kind and one interior stack.
+    struct Group {
+        SecondaryRay::Kind kind;
+        const Interior* interior;
+        std::vector<PencilRay> rays;
+        std::vector<std::pair<std::size_t, int>> owners; // (ray of this set, its secondary index)
+    };
+    std::vector<Group> groups;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (responseOf[i] < 0) continue;
+        const exact::SurfaceResponse& resp = responses[responseOf[i]];
+        for (int s = 0; s < resp.count; ++s) {
+            const SecondaryRay& sr = resp.rays[s];
+            const Interior* key = hits[i].primitive->interior;
+            auto g = std::find_if(groups.begin(), groups.end(),
+                                  [&](const Group& x) { return x.kind == sr.kind && x.interior == key; });
+            if (g == groups.end()) {
+                groups.push_back(Group{sr.kind, key, {}, {}});
+                g = groups.end() - 1;
+            }
+            PencilRay child{sr.ray, sr.weight, static_cast<int>(g->rays.size()), rays[i].px, rays[i].py,
+                            rays[i].path * sr.coefficient};
+            g->rays.push_back(child);
+            g->owners.emplace_back(i, s);
+        }
+    }
+    std::vector<std::array<Rgb, 2>> childColour(responses.size()), childError(responses.size());
+    for (Group& g : groups) {
+        std::vector<Rgb> c(g.rays.size()), e(g.rays.size());
+        const SecondaryRay& first = responses[responseOf[g.owners[0].first]].rays[g.owners[0].second];
+        trace(g.rays, first.level, first.interiors, first.continued, &surface, false, c.data(), e.data(), ctx);
+        for (std::size_t j = 0; j < g.owners.size(); ++j) {
+            int at = responseOf[g.owners[j].first];
+            childColour[at][g.owners[j].second] = c[j];
+            childError[at][g.owners[j].second] = e[j];
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (responseOf[i] < 0) continue;
+        int at = responseOf[i];
+        const exact::SurfaceResponse& resp = responses[at];
+        colour[rays[i].slot] = exact::ExactTracer::combine(resp, childColour[at].data());
+        Rgb e = Rgb::Zero();
+        for (int s = 0; s < resp.count; ++s)
+            e += resp.rays[s].coefficient.abs() * exponentError(childColour[at][s], childError[at][s], resp.rays[s].exponent);
+        error[rays[i].slot] = e;
+    }
+    return true;
+}
+
+} // namespace pencil::pencils

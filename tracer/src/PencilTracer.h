@@ -1,0 +1,80 @@
+#pragma once
+// Pencil tracing (Shinya, Takahashi, Naito 1987) over sets of rays that share a trace level,
+// an interior stack and a kind: the camera rays of a block of pixels, or the reflected or
+// refracted rays those send on. For each set a conservative volume (PencilVolume) decides the
+// topology: if only one object can meet any ray of the set, every ray's nearest hit is on it,
+// found without searching the scene; the shadow volume of the set's hits toward each light
+// decides whether shadow rays are needed at all. Rays that end on a surface which sends no
+// further rays take their hit and normal from the axial ray's system matrix (ParaxialHit), with
+// a bound on the colour error (ShadingBound); where that bound exceeds the tolerance, or the
+// linear model cannot be trusted, the ray is intersected exactly with its one surface. Sets
+// whose topology cannot be proven are split (by pixel, a quadtree over the image) down to a few
+// rays, which are traced exactly.
+#include "ErrorBudget.h"
+#include "ExactTracer.h"
+#include "PencilVolume.h"
+#include "pencil/tracer/Render.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pencil::pencils {
+
+using exact::InteriorStack;
+using exact::Primitive;
+using exact::Ray;
+
+struct PencilRay {
+    Ray ray;
+    double weight = 1;
+    int slot = 0;       // where its colour goes in the caller's arrays
+    int px = 0, py = 0; // its pixel, to split sets by
+    Rgb path = Rgb::Ones(); // what its colour is multiplied by on the way to the pixel
+};
+
+// Per-thread counters and scratch space.
+struct PencilContext {
+    exact::RayCounters rays;
+    PencilStats stats;
+    std::vector<exact::Hit> scratch;
+    std::uint32_t* pencilIds = nullptr; // per pixel (of the image), set for camera pencils
+    int imageWidth = 0;
+    std::uint32_t nextPencilId = 1;
+};
+
+class PencilTracer {
+public:
+    PencilTracer(const Scene& scene, const exact::SceneGeometry& geometry, const exact::ExactTracer& tracer,
+                 const ErrorBudget& budget, bool paraxial);
+
+    // Colours and error bounds of `rays`, written to colour[ray.slot] and error[ray.slot].
+    // `from`: the object the rays leave (skipped where they cannot meet it again).
+    void trace(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+               const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const;
+
+    const ErrorBudget& budget() const { return budget_; }
+
+private:
+    const Scene& scene_;
+    const exact::SceneGeometry& geometry_;
+    const exact::ExactTracer& tracer_;
+    const ErrorBudget& budget_;
+    bool paraxial_;
+
+    void traceExactly(const std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+                      Rgb* colour, Rgb* error, PencilContext& ctx) const;
+    void split(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+               const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const;
+    void markPencil(const std::vector<PencilRay>& rays, bool camera, PencilContext& ctx) const;
+    // No object but `surface` (and `from`, if the rays leave it for good) can meet a ray of the
+    // cone before depth `length`.
+    bool outOfReach(const RayCone& cone, double length, const Primitive& surface, const Primitive* from,
+                    const std::vector<PencilRay>& rays) const;
+    // Proves that every ray's first surface is `surface` and shades them, or returns false
+    // (having written nothing) when it cannot.
+    bool shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,
+                 const InteriorStack& interiors, bool continued, const Primitive* from, bool camera, Rgb* colour,
+                 Rgb* error, PencilContext& ctx) const;
+};
+
+} // namespace pencil::pencils

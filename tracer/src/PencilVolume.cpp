@@ -1,0 +1,125 @@
+#include "PencilVolume.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pencil::pencils {
+
+namespace {
+
+// A box's bounding ball: the tests below are exact for balls and so conservative for boxes.
+void ballOf(const Aabb& box, Vec3& centre, double& radius) {
+    centre = 0.5 * (box.min + box.max);
+    radius = 0.5 * (box.max - box.min).norm();
+}
+
+// Relative margin for rounding in the tests (they decide topology, so err on "may meet").
+constexpr double kMargin = 1e-9;
+
+} // namespace
+
+bool RayCone::mayMeet(const Aabb& box) const {
+    Vec3 c;
+    double r;
+    ballOf(box, c, r);
+    return mayMeetBall(c, r);
+}
+
+bool RayCone::mayMeetBall(const Vec3& c, double r) const {
+    if (!std::isfinite(r)) return true;
+    r += kMargin * (r + (c - apex).norm());
+    Vec3 v = c - apex;
+    double z = v.dot(axis);
+    if (z < -r || z - r > length) return false;
+    double perp = (v - z * axis).norm();
+    // Signed distance to the lateral surface, a lower bound of the true distance where the
+    // nearest point is the apex.
+    return perp * cosHalfAngle - z * sinHalfAngle <= r;
+}
+
+bool RayCone::mayMeetUnbounded(const Primitive& p) const {
+    if (p.kind != exact::PrimitiveKind::Plane || !p.clips.empty()) return true;
+    // The truncated cone is the hull of its apex and its end disk: a linear function takes its
+    // extremes there.
+    const Vec3& n = p.normal;
+    double fa = n.dot(apex) + p.planeD;
+    double along = n.dot(axis);
+    double across = (n - along * axis).norm();
+    double fc = fa + length * along;
+    double spread = length * (sinHalfAngle / cosHalfAngle) * across;
+    double lo = std::min(fa, fc - spread), hi = std::max(fa, fc + spread);
+    double m = kMargin * (std::abs(fa) + std::abs(fc) + spread + 1.0);
+    return lo <= m && hi >= -m;
+}
+
+bool coneOfRays(const std::vector<Ray>& rays, RayCone& cone) {
+    if (rays.empty()) return false;
+    Vec3 mean = Vec3::Zero(), centre = Vec3::Zero();
+    for (const Ray& r : rays) {
+        mean += r.direction;
+        centre += r.origin;
+    }
+    if (mean.norm() < 1e-12) return false;
+    mean.normalize();
+    centre /= static_cast<double>(rays.size());
+    double cosMin = 1.0, reach = 0.0;
+    for (const Ray& r : rays) {
+        cosMin = std::min(cosMin, r.direction.dot(mean));
+        reach = std::max(reach, (r.origin - centre).norm());
+    }
+    if (cosMin < 0.5) return false; // wider than 60 degrees
+    // A little extra angle for rounding in the directions.
+    double sinA = std::sqrt(std::max(0.0, 1.0 - cosMin * cosMin)) + 1e-9;
+    sinA = std::min(sinA, 0.87);
+    double cosA = std::sqrt(1.0 - sinA * sinA);
+    double tanA = sinA / cosA;
+    // Set the apex back so that the origins' ball lies inside: a ray from within `reach` of
+    // the centre, at most the half-angle off the axis, then stays inside (perpendicular offset
+    // <= reach + t sin, axial distance from the apex >= reach / tan + t cos).
+    reach *= 1.0 + 1e-9;
+    double back = reach > 0 ? reach / tanA + reach : 0.0;
+    cone.apex = centre - back * mean;
+    cone.axis = mean;
+    cone.cosHalfAngle = cosA;
+    cone.sinHalfAngle = sinA;
+    cone.setBack = back + reach;
+    cone.length = cone.setBack + 1.01 * exact::kMaxDistance;
+    return true;
+}
+
+bool shadowCone(const Vec3& light, const Vec3& centre, double radius, RayCone& cone) {
+    Vec3 v = centre - light;
+    double d = v.norm();
+    if (!(d > 0) || radius >= 0.9 * d) return false;
+    double sinA = std::min(0.9, radius / d * (1.0 + 1e-9) + 1e-12);
+    cone.apex = light;
+    cone.axis = v / d;
+    cone.sinHalfAngle = sinA;
+    cone.cosHalfAngle = std::sqrt(1.0 - sinA * sinA);
+    cone.length = d + radius;
+    return true;
+}
+
+bool ShadowCapsule::mayMeet(const Aabb& box) const {
+    Vec3 c;
+    double r;
+    ballOf(box, c, r);
+    return mayMeetBall(c, r);
+}
+
+bool ShadowCapsule::mayMeetBall(const Vec3& c, double r) const {
+    if (!std::isfinite(r)) return true;
+    double t = std::clamp((c - start).dot(direction), 0.0, length);
+    double dist = (c - (start + t * direction)).norm();
+    return dist <= (r + radius) * (1.0 + kMargin) + kMargin;
+}
+
+bool ShadowCapsule::mayMeetUnbounded(const Primitive& p) const {
+    if (p.kind != exact::PrimitiveKind::Plane || !p.clips.empty()) return true;
+    double f0 = p.normal.dot(start) + p.planeD;
+    double f1 = f0 + length * p.normal.dot(direction);
+    double m = radius + kMargin * (std::abs(f0) + std::abs(f1) + 1.0);
+    return std::min(f0, f1) <= m && std::max(f0, f1) >= -m;
+}
+
+} // namespace pencil::pencils

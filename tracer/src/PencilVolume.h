@@ -1,0 +1,62 @@
+#pragma once
+// Conservative volumes swept by the rays of a pencil, tested against object bounds the way
+// beam tracing tests beams (Heckbert & Hanrahan 1984): a pencil may use its surfaces' linear
+// model only if no object other than the one found can meet any of its rays, and corner rays
+// alone would miss a small object between them. A test that says "may meet" can be wrong only
+// in the safe direction (the pencil is split or traced exactly).
+#include "Primitive.h"
+
+#include <vector>
+
+namespace pencil::pencils {
+
+using exact::Aabb;
+using exact::Primitive;
+using exact::Ray;
+
+// A truncated circular cone: every point whose axial coordinate from the apex lies in
+// [0, length] and whose angle from the axis is at most the half-angle.
+struct RayCone {
+    Vec3 apex = Vec3::Zero(), axis = Vec3::UnitZ();
+    double cosHalfAngle = 1, sinHalfAngle = 0;
+    double length = 0;
+    double setBack = 0; // axial coordinate of the rays' origins' ball's far side: a ray at depth t
+                        // lies at axial coordinate <= setBack + t
+
+    bool mayMeet(const Aabb& box) const;
+    bool mayMeetBall(const Vec3& centre, double radius) const;
+    // Planes are tested exactly; other unbounded objects always may meet.
+    bool mayMeetUnbounded(const Primitive& p) const;
+};
+
+// A cone holding every ray of a set from its origin on: apex behind the origins so that the
+// origins' ball lies inside, half-angle the largest angle of a direction from the mean, length
+// what a ray can travel (POV-Ray's MAX_DISTANCE) plus the set-back. False when the directions
+// spread too far (more than about 60 degrees) for a useful cone.
+bool coneOfRays(const std::vector<Ray>& rays, RayCone& cone);
+
+// The cone from a point light to a ball of radius `radius` around `centre` holding every
+// shaded point of a pencil: it holds every shadow ray of the pencil. False when the light lies
+// inside or too near the ball.
+bool shadowCone(const Vec3& light, const Vec3& centre, double radius, RayCone& cone);
+
+// The shadow rays of a parallel light from a ball of points: the ball swept along the light
+// direction over `length`.
+struct ShadowCapsule {
+    Vec3 start = Vec3::Zero(), direction = Vec3::UnitZ();
+    double length = 0, radius = 0;
+
+    bool mayMeet(const Aabb& box) const;
+    bool mayMeetBall(const Vec3& centre, double radius) const;
+    bool mayMeetUnbounded(const Primitive& p) const;
+};
+
+// A volume's test against a bounded top-level object: its own sphere where it is one, else
+// its bounding box.
+template <class Volume>
+bool mayMeetObject(const Volume& v, const Primitive& p) {
+    if (p.kind == exact::PrimitiveKind::Sphere && p.clips.empty()) return v.mayMeetBall(p.centre, p.radius * (1 + 1e-9));
+    return v.mayMeet(p.bounds);
+}
+
+} // namespace pencil::pencils
