@@ -12,6 +12,7 @@ add_executable(unit_tests
   unit/QuadricTest.cpp
   unit/TracerTest.cpp
   unit/SystemMatrixTest.cpp
+  unit/PencilTest.cpp
   unit/CompareTest.cpp
 )
 target_link_libraries(unit_tests PRIVATE pencil_parser pencil_tracer pencil_compare Catch2::Catch2)

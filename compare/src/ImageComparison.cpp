@@ -101,7 +101,9 @@ ComparisonResult compareImages(const LinearImage& ours, const LinearImage& ref, 
                 p.excess = std::max(p.excess, std::isnan(excess) ? kInf : excess);
                 r.maxDiff = std::max(r.maxDiff, d);
                 pixelDiff = std::max(pixelDiff, d);
-                if (!ours.error.empty() && ours.error[i + c] > 0) ratios.push_back(d / ours.error[i + c]);
+                // Only bounds above the floor say something about the prediction.
+                if (!ours.error.empty() && ours.error[i + c] > p.allowance[c] - ours.error[i + c])
+                    ratios.push_back(d / ours.error[i + c]);
                 sum += d;
                 sumSquares += d * d;
             }

@@ -34,7 +34,7 @@ struct ComparisonResult {
     bool usedErrorChannels = false;
     double p999Diff = 0.0;    // 99.9th percentile over pixels of the largest channel |ours - ref|
     // How the differences compare with the predicted bounds (error channels): over the channels
-    // whose bound is positive, |ours - ref| / bound at the median, the 99th percentile and the
+    // whose bound exceeds the floor, |ours - ref| / bound at the median, the 99th percentile and the
     // maximum (a real prediction sits below 1 with little to spare; a padded one far below).
     long boundedChannels = 0;
     double boundRatioMedian = 0.0, boundRatioP99 = 0.0, boundRatioMax = 0.0;

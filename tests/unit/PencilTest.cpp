@@ -1,0 +1,232 @@
+// Pencil tracing's approximations against exact ray tracing: the residual of exactly traced
+// rays against the system-matrix prediction must scale quadratically with the offset and stay
+// under the predicted bound; the shading bound must enclose the lighting of every point and
+// normal within the geometric bounds; the pencil volumes must never miss an object a ray meets.
+#include "ExactTracer.h"
+#include "ParaxialHit.h"
+#include "PencilVolume.h"
+#include "ShadingBound.h"
+#include "TestScene.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+using namespace pencil;
+using namespace pencil::pencils;
+
+namespace {
+
+struct Setup {
+    Scene scene;
+    std::unique_ptr<exact::SceneGeometry> geometry;
+};
+
+Setup load(const std::string& text) {
+    Setup s{test::parseText(text).scene, nullptr};
+    s.geometry = std::make_unique<exact::SceneGeometry>(s.scene);
+    return s;
+}
+
+bool exactHit(const Setup& s, const exact::Ray& r, exact::Hit& hit) {
+    std::vector<exact::Hit> scratch;
+    exact::RayCounters counters;
+    return s.geometry->nearest(r, exact::kBoundHuge, false, hit, scratch, counters);
+}
+
+// A unit vector perpendicular to d.
+Vec3 perpendicular(const Vec3& d) {
+    Vec3 h = std::abs(d.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    return d.cross(h).normalized();
+}
+
+struct Residuals {
+    double point = 0, normal = 0;  // largest exact residual
+    bool withinBound = true, predicted = true;
+};
+
+// Rays around the axial one: from the same eye turned by `angle` (a point pencil), or parallel
+// and moved sideways by `offset` (as after a plane mirror), in eight directions around the axis.
+Residuals residuals(const Setup& s, const exact::Ray& axial, double angle, double offset) {
+    exact::Hit hit;
+    REQUIRE(exactHit(s, axial, hit));
+    ParaxialSurface model;
+    REQUIRE(model.build(*hit.primitive, axial, hit, 1.0));
+    Vec3 u = perpendicular(axial.direction), v = axial.direction.cross(u);
+    Residuals r;
+    for (int k = 0; k < 8; ++k) {
+        double phi = k * M_PI / 4 + 0.3;
+        Vec3 side = std::cos(phi) * u + std::sin(phi) * v;
+        exact::Ray ray{axial.origin + offset * side, (axial.direction + angle * side).normalized()};
+        exact::Hit h;
+        REQUIRE(exactHit(s, ray, h));
+        ParaxialPrediction p;
+        if (!model.predict(ray, p)) {
+            r.predicted = false;
+            continue;
+        }
+        Vec3 n = exact::facingNormal(h, ray);
+        double dp = (h.point - p.point).norm(), dn = (n - p.normal).norm();
+        r.point = std::max(r.point, dp);
+        r.normal = std::max(r.normal, dn);
+        r.withinBound = r.withinBound && dp <= p.pointError && dn <= p.normalError;
+    }
+    return r;
+}
+
+void checkQuadratic(const Setup& s, const exact::Ray& axial, bool pointPencil) {
+    double previous = 0;
+    for (int i = 0; i < 5; ++i) {
+        double e = 0.01 / std::pow(2.0, i);
+        Residuals r = pointPencil ? residuals(s, axial, e, 0.0) : residuals(s, axial, 0.0, 5 * e);
+        CAPTURE(i, e, r.point, r.normal);
+        REQUIRE(r.predicted);
+        CHECK(r.withinBound);
+        if (i > 0 && previous > 1e-12) {
+            // Halving the offset quarters the residual (second order), within rounding.
+            double ratio = previous / r.point;
+            CHECK(ratio > 3.3);
+            CHECK(ratio < 4.8);
+        }
+        previous = r.point;
+    }
+}
+
+} // namespace
+
+TEST_CASE("paraxial hits: the residual against exact tracing is second order and within the predicted bound",
+          "[pencil]") {
+    SECTION("a sphere seen obliquely") {
+        Setup s = load("sphere { <0.3, 0.1, 0>, 1 pigment { rgb 1 } }");
+        exact::Ray axial{Vec3(0, 0, -6), Vec3(0.55, 0.3, 6).normalized()};
+        checkQuadratic(s, axial, true);
+        checkQuadratic(s, axial, false);
+    }
+    SECTION("a tilted ellipsoid with a non-uniform scale") {
+        Setup s = load("sphere { 0, 1 scale <2, 0.7, 1.3> rotate <20, 35, 10> translate <0.2, 0, 1> pigment { rgb 1 } }");
+        exact::Ray axial{Vec3(0.5, 1, -7), Vec3(0, -0.1, 1).normalized()};
+        checkQuadratic(s, axial, true);
+        checkQuadratic(s, axial, false);
+    }
+    SECTION("a plane at a grazing-ish angle") {
+        Setup s = load("plane { <0.1, 1, 0.2>, -1 pigment { rgb 1 } }");
+        exact::Ray axial{Vec3(0, 2, -5), Vec3(0, -0.4, 1).normalized()};
+        checkQuadratic(s, axial, true);
+        checkQuadratic(s, axial, false);
+    }
+    SECTION("a hyperboloid (a general quadric)") {
+        Setup s = load("quadric { <1, -1, 1>, <0, 0, 0>, <0, 0, 0>, -1 pigment { rgb 1 } }");
+        exact::Ray axial{Vec3(0.2, 0.3, -6), Vec3(0.05, 0, 1).normalized()};
+        checkQuadratic(s, axial, true);
+    }
+}
+
+TEST_CASE("paraxial hits: rays near the silhouette are not predicted", "[pencil]") {
+    Setup s = load("sphere { 0, 1 pigment { rgb 1 } }");
+    // The axial ray grazes the sphere: the model must refuse rather than give a wrong hit.
+    exact::Ray axial{Vec3(0, 0, -5), (Vec3(0.99985, 0, 0) - Vec3(0, 0, -5)).normalized()};
+    exact::Hit hit;
+    if (exactHit(s, axial, hit)) {
+        ParaxialSurface model;
+        if (model.build(*hit.primitive, axial, hit, 1.0)) {
+            exact::Ray ray{axial.origin, (axial.direction + Vec3(0.02, 0, 0)).normalized()};
+            ParaxialPrediction p;
+            CHECK_FALSE(model.predict(ray, p));
+        }
+    }
+}
+
+TEST_CASE("shading bound: the lighting of every point and normal within reach lies within it", "[pencil]") {
+    Setup s = load(R"(
+        light_source { <-4, 6, -5> color rgb <1, 0.9, 0.8> }
+        light_source { <5, 3, -2> color rgb 0.6 spotlight point_at <0, 0, 0> radius 8 falloff 14 tightness 3 }
+        light_source { <0, 10, 0> color rgb 0.3 parallel point_at <0, 0, 0> }
+        light_source { <2, 4, -8> color rgb 0.5 fade_distance 3 fade_power 2 }
+        sphere { 0, 1 pigment { rgb <0.8, 0.5, 0.3> }
+                 finish { diffuse 0.7 brilliance 1.7 phong 0.6 phong_size 60 specular 0.4 roughness 0.03 metallic 0.5 } })");
+    exact::ExactTracer tracer(s.scene, *s.geometry);
+    exact::Hit sphereHit;
+    REQUIRE(exactHit(s, exact::Ray{Vec3(0, 0, -5), Vec3(0, 0, 1)}, sphereHit));
+    const exact::Primitive& prim = *sphereHit.primitive;
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    auto randomUnit = [&]() {
+        Vec3 v;
+        do v = Vec3(uni(rng), uni(rng), uni(rng));
+        while (v.squaredNorm() > 1 || v.squaredNorm() < 1e-6);
+        return v.normalized();
+    };
+    exact::ShadowHints clear;
+    clear.clearLights = ~std::uint64_t(0);
+    std::vector<exact::Hit> scratch;
+    exact::RayCounters counters;
+    int checked = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        Vec3 n = randomUnit();
+        Vec3 view = (-n + 0.8 * randomUnit()).normalized();
+        if (view.dot(n) >= -0.05) continue;
+        Vec3 point = n; // on the unit sphere
+        double dp = std::pow(10.0, -4 + 2 * std::abs(uni(rng))), dn = std::pow(10.0, -4 + 2 * std::abs(uni(rng)));
+        exact::Ray ray{point - 3 * view, view};
+        exact::Hit hit{3, point, &prim, 0};
+        Rgb nominal = tracer.respond(hit, ray, 1, 1, {}, clear, counters, scratch, &n).local;
+        Rgb bound;
+        REQUIRE(lightingErrorBound(s.scene.lights, prim.texture->finish, prim.texture->pigment.colour.rgb(), 1.0,
+                                   ShadingPoint{point, n, view, dp, dn}, bound));
+        for (int k = 0; k < 20; ++k) {
+            Vec3 p2 = point + dp * std::abs(uni(rng)) * randomUnit();
+            Vec3 n2 = (n + dn * 0.5 * std::abs(uni(rng)) * randomUnit()).normalized();
+            if ((n2 - n).norm() > dn) continue;
+            exact::Hit h2{3, p2, &prim, 0};
+            Rgb other = tracer.respond(h2, ray, 1, 1, {}, clear, counters, scratch, &n2).local;
+            for (int c = 0; c < 3; ++c) {
+                CAPTURE(trial, dp, dn, c, nominal[c], other[c], bound[c]);
+                REQUIRE(std::abs(other[c] - nominal[c]) <= bound[c] * (1 + 1e-9) + 1e-12);
+            }
+            ++checked;
+        }
+    }
+    CHECK(checked > 1000);
+}
+
+TEST_CASE("pencil volumes: a ray set's cone and a shadow cone never miss an object a ray meets", "[pencil]") {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    int meets = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        // A set of rays: origins in a small ball, directions within a few degrees.
+        Vec3 centre(uni(rng), uni(rng), uni(rng));
+        Vec3 axis = Vec3(uni(rng), uni(rng), 1.5).normalized();
+        double spread = 0.05 * std::abs(uni(rng)), reach = 0.2 * std::abs(uni(rng));
+        std::vector<exact::Ray> rays;
+        for (int k = 0; k < 16; ++k)
+            rays.push_back({centre + reach * Vec3(uni(rng), uni(rng), uni(rng)) / std::sqrt(3.0),
+                            (axis + spread * Vec3(uni(rng), uni(rng), uni(rng))).normalized()});
+        RayCone cone;
+        REQUIRE(coneOfRays(rays, cone));
+        for (int b = 0; b < 40; ++b) {
+            Vec3 c = centre + 10 * axis * std::abs(uni(rng)) + 1.5 * Vec3(uni(rng), uni(rng), uni(rng));
+            double r = 0.3 * std::abs(uni(rng));
+            bool met = false;
+            for (const auto& ray : rays) {
+                double t = std::max(0.0, (c - ray.origin).dot(ray.direction));
+                met = met || (ray.origin + t * ray.direction - c).norm() < r;
+            }
+            if (met) {
+                ++meets;
+                REQUIRE(cone.mayMeetBall(c, r));
+            }
+            // Shadow cone from a light to the rays' origins.
+            Vec3 light = centre + Vec3(3, 8, -2);
+            double ballRadius = 0;
+            for (const auto& ray : rays) ballRadius = std::max(ballRadius, (ray.origin - centre).norm());
+            RayCone shadow;
+            REQUIRE(shadowCone(light, centre, ballRadius, shadow));
+            bool blocks = false;
+            for (const auto& ray : rays)
+                for (int k = 0; k <= 50; ++k) blocks = blocks || (ray.origin + (light - ray.origin) * (k / 50.0) - c).norm() < r;
+            if (blocks) CHECK(shadow.mayMeetBall(c, r));
+        }
+    }
+    CHECK(meets > 100);
+}
