@@ -160,7 +160,7 @@ TEST_CASE("shading bound: the lighting of every point and normal within reach li
     clear.clearLights = ~std::uint64_t(0);
     std::vector<exact::Hit> scratch;
     exact::RayCounters counters;
-    int checked = 0;
+    int checked = 0, bounded = 0;
     for (int trial = 0; trial < 400; ++trial) {
         Vec3 n = randomUnit();
         Vec3 view = (-n + 0.8 * randomUnit()).normalized();
@@ -169,10 +169,13 @@ TEST_CASE("shading bound: the lighting of every point and normal within reach li
         double dp = std::pow(10.0, -4 + 2 * std::abs(uni(rng))), dn = std::pow(10.0, -4 + 2 * std::abs(uni(rng)));
         exact::Ray ray{point - 3 * view, view};
         exact::Hit hit{3, point, &prim, 0};
-        Rgb nominal = tracer.respond(hit, ray, 1, 1, {}, clear, counters, scratch, &n).local;
-        Rgb bound;
-        REQUIRE(lightingErrorBound(s.scene.lights, prim.texture->finish, prim.texture->pigment.colour.rgb(), 1.0,
-                                   ShadingPoint{point, n, view, dp, dn}, bound));
+        ShadingUncertainty u;
+        u.pointError = dp;
+        u.normalError = dn;
+        Rgb nominal = tracer.respond(hit, ray, 1, 1, {}, clear, counters, scratch, &n, &u).local;
+        Rgb bound = u.bound;
+        if (!u.ok) continue;
+        ++bounded; // near a terminator: no bound is claimed (the tracer then traces exactly)
         for (int k = 0; k < 20; ++k) {
             Vec3 p2 = point + dp * std::abs(uni(rng)) * randomUnit();
             Vec3 n2 = (n + dn * 0.5 * std::abs(uni(rng)) * randomUnit()).normalized();
@@ -187,6 +190,7 @@ TEST_CASE("shading bound: the lighting of every point and normal within reach li
         }
     }
     CHECK(checked > 1000);
+    CHECK(bounded > 200);
 }
 
 TEST_CASE("pencil volumes: a ray set's cone and a shadow cone never miss an object a ray meets", "[pencil]") {

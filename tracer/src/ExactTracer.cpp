@@ -139,7 +139,8 @@ Rgb ExactTracer::combine(const SurfaceResponse& r, const Rgb* colours) {
 
 SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weight, int level,
                                      const InteriorStack& interiors, const ShadowHints& hints, RayCounters& counters,
-                                     std::vector<Hit>& scratch, const Vec3* givenNormal) const {
+                                     std::vector<Hit>& scratch, const Vec3* givenNormal,
+                                     pencils::ShadingUncertainty* uncertainty) const {
     SurfaceResponse response;
     const Primitive& prim = *hit.primitive;
     if (!prim.texture) return response;
@@ -160,7 +161,8 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
             else ior = in->ior / interiors.back()->ior;
         }
     }
-    const Rgb reflec = reflectivity(finish, cosIncidence, ior, rgb);
+    const bool reflective = (finish.reflectionMax != 0.0).any() || (finish.reflectionMin != 0.0).any();
+    const Rgb reflec = reflective ? reflectivity(finish, cosIncidence, ior, rgb) : Rgb(Rgb::Zero());
     const double reflWeight = weight * (finish.fresnel ? max3(reflec)
                                                       : std::max(max3(finish.reflectionMax), max3(finish.reflectionMin)));
 
@@ -172,7 +174,7 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
         for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
             bool clear = i < 64 && (hints.clearLights >> i & 1u);
             result += lightContribution(scene_.lights[i], clear, hints, hit.point, normal, ray, interiors, C, finish, att,
-                                        counters, scratch);
+                                        counters, scratch, uncertainty);
         }
     response.local = result;
 
@@ -206,18 +208,48 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
 Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const ShadowHints& hints, const Vec3& point,
                                    const Vec3& normal, const Ray& eye, const InteriorStack& interiors,
                                    const Colour& pigment, const Finish& finish, double att, RayCounters& counters,
-                                   std::vector<Hit>& scratch) const {
+                                   std::vector<Hit>& scratch, pencils::ShadingUncertainty* u) const {
     Vec3 toLight = light.position - point;
     double distance = toLight.norm();
     toLight /= distance;
+    // With an uncertainty: how far the light direction and distance can move.
+    double dL = 0.0, dDistance = 0.0;
+    if (u) {
+        if (!(u->pointError < 0.5 * distance)) {
+            u->ok = false;
+            return Rgb::Zero();
+        }
+        dL = 2.0 * u->pointError / distance; // |change of a unit vector| <= 2 |change| / length
+        dDistance = u->pointError;
+    }
+    Vec3 spotDir = (light.pointAt - light.position).normalized();
     if (light.parallel) {
-        Vec3 spotDir = (light.pointAt - light.position).normalized();
         distance *= -spotDir.dot(toLight);
         toLight = -spotDir;
+        dL = 0.0;
     }
-    Rgb lightColour = light.colour * lightAttenuation(light, toLight, distance);
+    const double a = lightAttenuation(light, toLight, distance);
+    Rgb lightColour = light.colour * a;
+    const double cosLight = normal.dot(toLight);
+    double dA = 0.0, dc = 0.0;
+    bool mayBeOff = false;
+    if (u) {
+        if (light.spotlight || light.fadePower > 0.0) dA = pencils::attenuationVariation(light, -toLight.dot(spotDir), distance, dL, dDistance);
+        dc = u->normalError + dL;
+        double colourMax = light.colour.abs().maxCoeff();
+        if ((a + dA) * colourMax < kEpsilon || cosLight + dc < kEpsilon) return Rgb::Zero(); // off everywhere in reach
+        mayBeOff = (a - dA) * colourMax < kEpsilon || cosLight - dc < kEpsilon;
+        if (mayBeOff && ((lightColour.abs() < kEpsilon).all() || cosLight < kEpsilon)) {
+            u->ok = false; // off here, on nearby: no bound from this side
+            return Rgb::Zero();
+        }
+        if (!light.shadowless && !clear) {
+            u->ok = false; // shadow rays from an uncertain point: no bound
+            return Rgb::Zero();
+        }
+    }
     if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
-    if (normal.dot(toLight) < kEpsilon) return Rgb::Zero(); // the light is behind the surface
+    if (cosLight < kEpsilon) return Rgb::Zero(); // the light is behind the surface
 
     if (!light.shadowless && !clear &&
         !shadow(point, toLight, distance, interiors, lightColour, hints.occluders, counters, scratch))
@@ -225,31 +257,66 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
     if (!((lightColour.abs() > kEpsilon).any())) return Rgb::Zero();
     const Rgb rgb = pigment.rgb();
     Rgb out = Rgb::Zero();
+    double diffuse = 0.0, dDiffuse = 0.0; // the diffuse intensity and its possible change
     if (finish.diffuse > 0.0) {
-        double c = normal.dot(toLight);
-        double intensity = finish.brilliance != 1.0 ? std::pow(std::abs(c), finish.brilliance) : std::abs(c);
-        out += intensity * finish.diffuse * att * rgb * lightColour;
+        double c = cosLight;
+        diffuse = finish.brilliance != 1.0 ? std::pow(std::abs(c), finish.brilliance) : std::abs(c);
+        out += diffuse * finish.diffuse * att * rgb * lightColour;
+        if (u) dDiffuse = finish.brilliance != 1.0 ? pencils::powerVariation(c, diffuse, finish.brilliance, dc) : dc;
     }
-    if (light.shadowless) return out; // fill lights give no highlights
-    auto metallicColour = [&]() {
-        if (finish.metallic <= 0.0) return lightColour;
-        double F = metallicF(normal.dot(toLight));
-        return Rgb(lightColour * (1.0 + finish.metallic * (1.0 - F) * (rgb - 1.0)));
+    if (light.shadowless && !u) return out; // fill lights give no highlights
+    auto tint = [&](double c) {
+        return finish.metallic <= 0.0 ? Rgb(Rgb::Ones()) : Rgb(1.0 + finish.metallic * (1.0 - metallicF(c)) * (rgb - 1.0));
     };
-    if (finish.phong > 0.0) {
-        Vec3 r = eye.direction - 2.0 * eye.direction.dot(normal) * normal;
-        double c = r.dot(toLight);
-        if (c > 0.0) {
-            double intensity = (finish.phongSize < 60 || c > 0.0008) ? finish.phong * std::pow(c, finish.phongSize) : 0.0;
-            out += intensity * metallicColour();
+    double highlight = 0.0, dHighlight = 0.0; // phong + specular intensity and its possible change
+    if (!light.shadowless) {
+        if (finish.phong > 0.0) {
+            Vec3 r = eye.direction - 2.0 * eye.direction.dot(normal) * normal;
+            double c = r.dot(toLight);
+            double v = 0.0;
+            if (c > 0.0) {
+                v = std::pow(c, finish.phongSize);
+                highlight += (finish.phongSize < 60 || c > 0.0008) ? finish.phong * v : 0.0;
+            }
+            if (u) {
+                // R moves by <= 4 dn (twice (d.n) n), L by dL; the cut-off may switch within reach.
+                double delta = 4.0 * u->normalError + dL;
+                double var = c > 0.0 ? pencils::powerVariation(c, v, finish.phongSize, delta)
+                                     : (c + delta > 0.0 ? std::pow(c + delta, finish.phongSize) : 0.0);
+                if (finish.phongSize >= 60 && std::abs(c - 0.0008) <= delta) var = std::max(var, v) + std::pow(0.0008 + delta, finish.phongSize);
+                dHighlight += finish.phong * var;
+            }
         }
+        if (finish.specular > 0.0) {
+            Vec3 h = 0.5 * (-eye.direction + toLight);
+            double hl = h.norm();
+            if (u && hl - 0.5 * dL < 1e-6) {
+                u->ok = false;
+                return Rgb::Zero();
+            }
+            if (hl > 0.0) {
+                double c = h.dot(normal) / hl, s = 1.0 / finish.roughness;
+                double v = c > 0.0 ? std::pow(c, s) : 0.0;
+                highlight += c > 0.0 ? finish.specular * v : 0.0;
+                if (u) {
+                    double delta = u->normalError + dL / (hl - 0.5 * dL);
+                    double var = c > 0.0 ? pencils::powerVariation(c, v, s, delta) : (c + delta > 0.0 ? std::pow(c + delta, s) : 0.0);
+                    dHighlight += finish.specular * var;
+                }
+            }
+        }
+        if (highlight > 0.0) out += highlight * Rgb(lightColour * tint(cosLight));
     }
-    if (finish.specular > 0.0) {
-        Vec3 h = 0.5 * (-eye.direction + toLight);
-        double hl = h.norm();
-        if (hl > 0.0) {
-            double c = h.dot(normal) / hl;
-            if (c > 0.0) out += finish.specular * std::pow(c, 1.0 / finish.roughness) * metallicColour();
+    if (u) {
+        Rgb t = tint(cosLight), dT = Rgb::Zero();
+        if (finish.metallic > 0.0) dT = (tint(std::min(cosLight + dc, 1.0)) - t).abs().max((t - tint(std::max(cosLight - dc, -1.0))).abs());
+        for (int k = 0; k < 3; ++k) {
+            double lc = std::abs(lightColour[k]), dLc = std::abs(light.colour[k]) * dA;
+            double D = finish.diffuse * att * rgb[k] * diffuse, dD = finish.diffuse * att * std::abs(rgb[k]) * dDiffuse;
+            double H = highlight * t[k], dH = dHighlight * (std::abs(t[k]) + dT[k]) + highlight * dT[k];
+            double change = dLc * (std::abs(D) + std::abs(H) + dD + dH) + lc * (dD + dH);
+            if (mayBeOff) change += std::abs(out[k]);
+            u->bound[k] += change;
         }
     }
     return out;

@@ -4,6 +4,7 @@
 // through filter/transmit; reflection (plain, falloff, fresnel, metallic, exponent,
 // conserve_energy); refraction with the interior stack, total internal reflection and fade.
 #include "SceneGeometry.h"
+#include "ShadingBound.h"
 
 #include <array>
 #include <cstdint>
@@ -75,10 +76,11 @@ public:
               RayCounters& counters, std::vector<Hit>& scratch) const;
 
     // The surface's response at a hit found for `ray` (level already counts this hit); a
-    // given normal (facing the ray) replaces the primitive's own at the hit point.
+    // given normal (facing the ray) replaces the primitive's own at the hit point. With an
+    // uncertainty of point and normal, the lighting's bound is accumulated beside it.
     SurfaceResponse respond(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
                             const ShadowHints& hints, RayCounters& counters, std::vector<Hit>& scratch,
-                            const Vec3* normal = nullptr) const;
+                            const Vec3* normal = nullptr, pencils::ShadingUncertainty* uncertainty = nullptr) const;
     // local + sum of coefficient * colour^(1/exponent) over the secondary rays' colours.
     static Rgb combine(const SurfaceResponse& response, const Rgb* colours);
 
@@ -99,7 +101,8 @@ private:
               RayCounters& counters, std::vector<Hit>& scratch) const;
     Rgb lightContribution(const LightSource& light, bool clear, const ShadowHints& hints, const Vec3& point,
                           const Vec3& normal, const Ray& eye, const InteriorStack& interiors, const Colour& pigment,
-                          const Finish& finish, double att, RayCounters& counters, std::vector<Hit>& scratch) const;
+                          const Finish& finish, double att, RayCounters& counters, std::vector<Hit>& scratch,
+                          pencils::ShadingUncertainty* uncertainty) const;
     SecondaryRay reflection(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
                             const InteriorStack& interiors, RayCounters& counters) const;
     // The refracted (or continued, or under total internal reflection the mirror) ray.

@@ -46,7 +46,8 @@ bool ParaxialSurface::predict(const exact::Ray& ray, ParaxialPrediction& out) co
     Vec3 off = ray.origin - origin_;
     Vec3 x0 = off - (off.dot(axis_) / da) * d;
     Vec4 psi(x0.dot(f.e1), x0.dot(f.e2), f.k * d.dot(f.e1), f.k * d.dot(f.e2));
-    Vec4 image = system_ * psi;
+    // Only the position rows of T psi are needed at the last surface.
+    Vec2 image = system_.topRows<2>() * psi;
     // Tangent coordinates (Theta^-1) and the linear hit and normal.
     Vec2 u(image[0] / f.cosIn, image[1]);
     Vec3 pLin = P_ + u[0] * f.t1 + u[1] * f.t2;

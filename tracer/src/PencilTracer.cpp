@@ -66,23 +66,40 @@ bool sendsNoRays(const Primitive& p) {
     return (f.reflectionMax == 0.0).all() && (f.reflectionMin == 0.0).all() && !p.texture->pigment.hasTransparency();
 }
 
-// The checker pigment is the same for every point of the surface within `radius` of `point`.
-// On a plane (`planeNormal` non-null) those points stay in the plane, so a pigment coordinate
-// varies only along the row of the pigment's inverse map projected onto the plane.
-bool pigmentConstantNear(const Pigment& pigment, const Vec3& point, double radius, const Vec3* planeNormal) {
-    if (pigment.kind == Pigment::Kind::Solid) return true;
-    const auto& inv = pigment.transform.inverse;
-    Vec3 q = inv.block<3, 3>(0, 0) * point + inv.block<3, 1>(0, 3);
-    for (int k = 0; k < 3; ++k) {
-        Vec3 row = inv.block<1, 3>(k, 0).transpose();
-        if (planeNormal) row -= row.dot(*planeNormal) * *planeNormal;
-        double r = row.norm() * radius + 1e-13 * (1.0 + std::abs(q[k]) + inv.block<1, 3>(k, 0).norm() * point.norm());
-        double v = q[k] + exact::kEpsilon;
-        double distance = std::min(v - std::floor(v), std::ceil(v) - v);
-        if (distance <= r) return false;
+// Whether a checker pigment is the same for every point of a surface within a radius of a
+// point. On a plane those points stay in the plane, so a pigment coordinate varies only along
+// the row of the pigment's inverse map projected onto the plane; the rows' lengths are worked
+// out once per surface.
+class CheckerGuard {
+public:
+    CheckerGuard(const Pigment& pigment, const Vec3* planeNormal) : pigment_(pigment) {
+        if (pigment.kind == Pigment::Kind::Solid) return;
+        const auto& inv = pigment.transform.inverse;
+        for (int k = 0; k < 3; ++k) {
+            Vec3 row = inv.block<1, 3>(k, 0).transpose();
+            fullRow_[k] = row.norm();
+            if (planeNormal) row -= row.dot(*planeNormal) * *planeNormal;
+            row_[k] = row.norm();
+        }
     }
-    return true;
-}
+    bool constantNear(const Vec3& point, double radius) const {
+        if (pigment_.kind == Pigment::Kind::Solid) return true;
+        const auto& inv = pigment_.transform.inverse;
+        Vec3 q = inv.block<3, 3>(0, 0) * point + inv.block<3, 1>(0, 3);
+        double size = point.norm();
+        for (int k = 0; k < 3; ++k) {
+            double r = row_[k] * radius + 1e-13 * (1.0 + std::abs(q[k]) + fullRow_[k] * size);
+            double v = q[k] + exact::kEpsilon;
+            double distance = std::min(v - std::floor(v), std::ceil(v) - v);
+            if (distance <= r) return false;
+        }
+        return true;
+    }
+
+private:
+    const Pigment& pigment_;
+    double row_[3] = {0, 0, 0}, fullRow_[3] = {0, 0, 0};
+};
 
 // |x^(1/E) - y^(1/E)| for y within e of x, channel by channel.
 Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
@@ -113,10 +130,17 @@ void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, c
 
 void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
                          const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    // One level deeper in the recursion for the whole of this call.
+    struct Deeper {
+        PencilContext& c;
+        explicit Deeper(PencilContext& x) : c(x) { ++c.depth; }
+        ~Deeper() { --c.depth; }
+    } deeper(ctx);
+    PencilFrame& f = ctx.frame();
     // TraceRay's cut-offs, ray by ray: black past max_trace_level or below adc_bailout.
     const Settings& st = scene_.settings;
-    std::vector<PencilRay> live;
-    live.reserve(rays.size());
+    std::vector<PencilRay>& live = f.live;
+    live.clear();
     for (const PencilRay& r : rays) {
         if (level >= st.maxTraceLevel || r.weight < st.adcBailout) {
             colour[r.slot] = Rgb::Zero();
@@ -128,8 +152,8 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
     if (live.empty()) return;
     if (live.size() <= kExactSet) return traceExactly(live, level, interiors, continued, colour, error, ctx);
 
-    std::vector<Ray> plain;
-    plain.reserve(live.size());
+    std::vector<Ray>& plain = f.plain;
+    plain.clear();
     for (const PencilRay& r : live) plain.push_back(r.ray);
     RayCone cone;
     if (!coneOfRays(plain, cone)) return split(live, level, interiors, continued, from, camera, colour, error, ctx);
@@ -146,7 +170,8 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
     exact::Hit hit;
     if (!geometry_.nearest(live[central].ray, exact::kBoundHuge, false, hit, ctx.scratch, ctx.rays)) {
         // Nothing along the central ray: provably nothing along any, or split.
-        std::vector<const Primitive*> near;
+        std::vector<const Primitive*>& near = f.near;
+        near.clear();
         bool complete = geometry_.objectsMeeting(cone, false, kCandidateLimit, near);
         if (complete && from && departs(*from, live)) near.erase(std::remove(near.begin(), near.end(), from), near.end());
         if (!complete || !near.empty()) return split(live, level, interiors, continued, from, camera, colour, error, ctx);
@@ -170,10 +195,11 @@ void PencilTracer::markPencil(const std::vector<PencilRay>& rays, bool camera, P
 }
 
 bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitive& surface, const Primitive* from,
-                              const std::vector<PencilRay>& rays) const {
+                              const std::vector<PencilRay>& rays, PencilContext& ctx) const {
     RayCone reach = cone;
     reach.length = cone.setBack + length * (1.0 + 1e-9) + 1e-9;
-    std::vector<const Primitive*> near;
+    std::vector<const Primitive*>& near = ctx.frame().near;
+    near.clear();
     if (!geometry_.objectsMeeting(reach, false, kCandidateLimit, near)) return false;
     bool fromDeparts = from && from != &surface && departs(*from, rays);
     for (const Primitive* p : near)
@@ -194,7 +220,11 @@ void PencilTracer::split(std::vector<PencilRay>& rays, int level, const Interior
     ++ctx.stats.splits;
     bool alongX = x1 - x0 >= y1 - y0;
     int mid = alongX ? (x0 + x1) / 2 : (y0 + y1) / 2;
-    std::vector<PencilRay> first, second;
+    PencilFrame& f = ctx.frame();
+    std::vector<PencilRay>& first = f.first;
+    std::vector<PencilRay>& second = f.second;
+    first.clear();
+    second.clear();
     for (const PencilRay& r : rays) ((alongX ? r.px : r.py) <= mid ? first : second).push_back(r);
     trace(first, level, interiors, continued, from, camera, colour, error, ctx);
     trace(second, level, interiors, continued, from, camera, colour, error, ctx);
@@ -214,7 +244,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         Vec3 c = ball ? surface.centre : Vec3(0.5 * (surface.bounds.min + surface.bounds.max));
         double r = ball ? surface.radius : 0.5 * (surface.bounds.max - surface.bounds.min).norm();
         double far = (c - cone.apex).dot(cone.axis) + r - cone.setBack;
-        if (!outOfReach(cone, std::max(far, 0.0), surface, from, rays)) return false;
+        if (!outOfReach(cone, std::max(far, 0.0), surface, from, rays, ctx)) return false;
     }
 
     // A plane: its depth along each ray is a closed form, so prove before computing hits.
@@ -227,7 +257,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
             if (!(std::abs(nd) >= exact::kEpsilon && t >= exact::kDepthTolerance && t <= exact::kMaxDistance)) return false;
             farthest = std::max(farthest, t);
         }
-        if (!outOfReach(cone, farthest, surface, from, rays)) return false;
+        if (!outOfReach(cone, farthest, surface, from, rays, ctx)) return false;
         proven = true;
     }
 
@@ -235,18 +265,24 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     // axial ray) where the linear model holds, else exact on the one surface.
     const bool paraxial = paraxial_ && sendsNoRays(surface) && paraxialQuadric(surface).has_value();
     const double k = interiors.empty() ? 1.0 : interiors.back()->ior;
-    std::vector<Hit> hits(n);
-    std::vector<ParaxialPrediction> predicted(n);
-    std::vector<char> state(n, 0); // 0 no hit, 1 exact hit, 2 predicted
+    PencilFrame& f = ctx.frame();
+    std::vector<Hit>& hits = f.hits;
+    std::vector<ParaxialPrediction>& predicted = f.predicted;
+    std::vector<char>& state = f.state; // 0 no hit, 1 exact hit, 2 predicted
+    hits.resize(n);
+    predicted.resize(n);
+    state.assign(n, 0);
     auto exactHit = [&](std::size_t i) {
         ++ctx.stats.surfaceHits;
         state[i] = geometry_.nearestAmong(only, rays[i].ray, exact::kBoundHuge, false, hits[i], ctx.scratch, ctx.rays) ? 1 : 0;
     };
     if (paraxial) {
-        std::vector<std::size_t> order(n);
+        std::vector<std::size_t>& order = f.order;
+        order.resize(n);
         for (std::size_t i = 0; i < n; ++i) order[i] = i;
         auto block = [&](std::size_t i) { return std::make_pair(rays[i].py >> 2, rays[i].px >> 2); };
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return block(a) < block(b); });
+        auto byBlock = [&](std::size_t a, std::size_t b) { return block(a) < block(b); };
+        if (!std::is_sorted(order.begin(), order.end(), byBlock)) std::sort(order.begin(), order.end(), byBlock);
         for (std::size_t first = 0; first < n;) {
             std::size_t last = first;
             while (last < n && block(order[last]) == block(order[first])) ++last;
@@ -292,7 +328,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         farthest = std::max(farthest, (hits[i].point - rays[i].ray.origin).norm() +
                                           (state[i] == 2 ? predicted[i].pointError : 0.0));
     }
-    if (!proven && surface.bounds.infinite() && !outOfReach(cone, farthest, surface, from, rays)) return false;
+    if (!proven && surface.bounds.infinite() && !outOfReach(cone, farthest, surface, from, rays, ctx)) return false;
     markPencil(rays, camera, ctx);
 
     // Shadow volumes of all shaded points toward each light.
@@ -304,7 +340,8 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
             ++shaded;
         }
     exact::ShadowHints hints;
-    std::vector<const Primitive*> occluders;
+    std::vector<const Primitive*>& occluders = f.occluders;
+    occluders.clear();
     bool occludersComplete = true, allClear = true;
     if (shaded) {
         centre /= shaded;
@@ -317,7 +354,8 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
             const LightSource& light = scene_.lights[li];
             if (light.shadowless) continue;
             bool clear = false;
-            std::vector<const Primitive*> found;
+            std::vector<const Primitive*>& found = f.found;
+            found.clear();
             bool complete = false;
             if (li < 64) {
                 if (light.parallel) {
@@ -348,26 +386,30 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     }
 
     // Local shading; predicted hits must keep every approximation within the tolerance.
+    static const Pigment kNone;
+    const CheckerGuard checker(surface.texture ? surface.texture->pigment : kNone,
+                               surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr);
     // Responses of the rays hit exactly (only those can send rays on), by ray.
-    std::vector<exact::SurfaceResponse> responses;
-    std::vector<int> responseOf(n, -1);
+    std::vector<exact::SurfaceResponse>& responses = f.responses;
+    std::vector<int>& responseOf = f.responseOf;
+    responses.clear();
+    responseOf.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i) {
         const PencilRay& r = rays[i];
         if (state[i] == 2) {
             const ParaxialPrediction& p = predicted[i];
             const Texture& tex = *surface.texture;
-            Rgb bound, local;
-            bool ok = allClear && pigmentConstantNear(tex.pigment, p.point, p.pointError,
-                                                      surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr);
+            Rgb bound = Rgb::Zero(), local = Rgb::Zero();
+            bool ok = allClear && checker.constantNear(p.point, p.pointError);
             if (ok) {
+                ShadingUncertainty u;
+                u.pointError = p.pointError;
+                u.normalError = p.normalError;
                 local = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch,
-                                        &p.normal)
+                                        &p.normal, &u)
                             .local;
-                Colour c = exact::pigmentAt(tex.pigment, p.point);
-                ok = lightingErrorBound(scene_.lights, tex.finish, c.rgb(), 1.0,
-                                        ShadingPoint{p.point, p.normal, r.ray.direction, p.pointError, p.normalError},
-                                        bound) &&
-                     budget_.within(Rgb(r.path * local), Rgb(r.path * bound));
+                bound = u.bound;
+                ok = u.ok && budget_.within(Rgb(r.path * local), Rgb(r.path * bound));
             }
             if (ok) {
                 colour[r.slot] = local;
@@ -396,42 +438,45 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     }
 
     // The rays the surface sends on, in sets of one kind and one interior stack.
-    struct Group {
-        SecondaryRay::Kind kind;
-        const Interior* interior;
-        std::vector<PencilRay> rays;
-        std::vector<std::pair<std::size_t, int>> owners; // (ray of this set, its secondary index)
-    };
-    std::vector<Group> groups;
+    using Group = PencilFrame::Group;
+    f.groupCount = 0;
     for (std::size_t i = 0; i < n; ++i) {
         if (responseOf[i] < 0) continue;
         const exact::SurfaceResponse& resp = responses[responseOf[i]];
         for (int s = 0; s < resp.count; ++s) {
             const SecondaryRay& sr = resp.rays[s];
             const Interior* key = hits[i].primitive->interior;
-            auto g = std::find_if(groups.begin(), groups.end(),
-                                  [&](const Group& x) { return x.kind == sr.kind && x.interior == key; });
-            if (g == groups.end()) {
-                groups.push_back(Group{sr.kind, key, {}, {}});
-                g = groups.end() - 1;
+            auto end = f.groups.begin() + static_cast<long>(f.groupCount);
+            auto g = std::find_if(f.groups.begin(), end, [&](const Group& x) { return x.kind == sr.kind && x.interior == key; });
+            if (g == end) {
+                if (f.groupCount == f.groups.size()) f.groups.emplace_back();
+                g = f.groups.begin() + static_cast<long>(f.groupCount++);
+                g->kind = sr.kind;
+                g->interior = key;
+                g->rays.clear();
+                g->owners.clear();
             }
-            PencilRay child{sr.ray, sr.weight, static_cast<int>(g->rays.size()), rays[i].px, rays[i].py,
-                            rays[i].path * sr.coefficient};
-            g->rays.push_back(child);
+            g->rays.push_back(PencilRay{sr.ray, sr.weight, static_cast<int>(g->rays.size()), rays[i].px, rays[i].py,
+                                        rays[i].path * sr.coefficient});
             g->owners.emplace_back(i, s);
         }
     }
-    std::vector<std::array<Rgb, 2>> childColour(responses.size()), childError(responses.size());
-    for (Group& g : groups) {
-        std::vector<Rgb> c(g.rays.size()), e(g.rays.size());
+    f.childColour.resize(responses.size());
+    f.childError.resize(responses.size());
+    for (std::size_t gi = 0; gi < f.groupCount; ++gi) {
+        Group& g = f.groups[gi];
+        g.colour.resize(g.rays.size());
+        g.error.resize(g.rays.size());
         const SecondaryRay& first = responses[responseOf[g.owners[0].first]].rays[g.owners[0].second];
-        trace(g.rays, first.level, first.interiors, first.continued, &surface, false, c.data(), e.data(), ctx);
+        trace(g.rays, first.level, first.interiors, first.continued, &surface, false, g.colour.data(), g.error.data(), ctx);
         for (std::size_t j = 0; j < g.owners.size(); ++j) {
             int at = responseOf[g.owners[j].first];
-            childColour[at][g.owners[j].second] = c[j];
-            childError[at][g.owners[j].second] = e[j];
+            f.childColour[at][g.owners[j].second] = g.colour[j];
+            f.childError[at][g.owners[j].second] = g.error[j];
         }
     }
+    auto& childColour = f.childColour;
+    auto& childError = f.childError;
     for (std::size_t i = 0; i < n; ++i) {
         if (responseOf[i] < 0) continue;
         int at = responseOf[i];

@@ -12,10 +12,13 @@
 // rays, which are traced exactly.
 #include "ErrorBudget.h"
 #include "ExactTracer.h"
+#include "ParaxialHit.h"
 #include "PencilVolume.h"
 #include "pencil/tracer/Render.h"
 
+#include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace pencil::pencils {
@@ -32,11 +35,42 @@ struct PencilRay {
     Rgb path = Rgb::Ones(); // what its colour is multiplied by on the way to the pixel
 };
 
+// The working arrays of one level of the recursion over ray sets, kept per thread and reused
+// (a set's arrays are live while its split halves and secondary rays are traced one level
+// deeper).
+struct PencilFrame {
+    struct Group {
+        exact::SecondaryRay::Kind kind;
+        const Interior* interior;
+        std::vector<PencilRay> rays;
+        std::vector<std::pair<std::size_t, int>> owners; // (ray of the set, its secondary index)
+        std::vector<Rgb> colour, error;
+    };
+    std::vector<PencilRay> live, first, second;
+    std::vector<Ray> plain;
+    std::vector<const Primitive*> near, occluders, found;
+    std::vector<exact::Hit> hits;
+    std::vector<ParaxialPrediction> predicted;
+    std::vector<char> state;
+    std::vector<std::size_t> order;
+    std::vector<exact::SurfaceResponse> responses;
+    std::vector<int> responseOf;
+    std::vector<Group> groups;
+    std::size_t groupCount = 0;
+    std::vector<std::array<Rgb, 2>> childColour, childError;
+};
+
 // Per-thread counters and scratch space.
 struct PencilContext {
     exact::RayCounters rays;
     PencilStats stats;
     std::vector<exact::Hit> scratch;
+    std::vector<std::unique_ptr<PencilFrame>> frames;
+    std::size_t depth = 0;
+    PencilFrame& frame() {
+        while (frames.size() <= depth) frames.push_back(std::make_unique<PencilFrame>());
+        return *frames[depth];
+    }
     std::uint32_t* pencilIds = nullptr; // per pixel (of the image), set for camera pencils
     int imageWidth = 0;
     std::uint32_t nextPencilId = 1;
@@ -69,7 +103,7 @@ private:
     // No object but `surface` (and `from`, if the rays leave it for good) can meet a ray of the
     // cone before depth `length`.
     bool outOfReach(const RayCone& cone, double length, const Primitive& surface, const Primitive* from,
-                    const std::vector<PencilRay>& rays) const;
+                    const std::vector<PencilRay>& rays, PencilContext& ctx) const;
     // Proves that every ray's first surface is `surface` and shades them, or returns false
     // (having written nothing) when it cannot.
     bool shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,

@@ -152,7 +152,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
             if (std::isfinite(colour[k]) && std::isfinite(error[k])) {
                 fb.rgb[at + k] = static_cast<float>(colour[k]);
                 // Rounded up so that the stored float still bounds the error.
-                fb.error[at + k] = std::nextafter(static_cast<float>(error[k]), INFINITY) * (error[k] > 0);
+                fb.error[at + k] = error[k] > 0 ? std::nextafter(static_cast<float>(error[k]), INFINITY) : 0.0f;
             } else {
                 fb.rgb[at + k] = 0.0f;
                 ++nonFinite;
@@ -180,10 +180,14 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         }
         // The whole tile is one camera pencil even where the region cuts it, so that a part of
         // the image is bit-identical to the same pixels of the whole.
+        // In 4x4 blocks (the paraxial sub-pencils), row by row within each.
         std::vector<pencils::PencilRay> rays;
-        for (int py = ty * kTile; py < std::min(fb.height, (ty + 1) * kTile); ++py)
-            for (int px = tx * kTile; px < std::min(fb.width, (tx + 1) * kTile); ++px)
-                rays.push_back(pencils::PencilRay{cameraRay(px, py), 1.0, static_cast<int>(rays.size()), px, py, Rgb::Ones()});
+        const int xEnd = std::min(fb.width, (tx + 1) * kTile), yEnd = std::min(fb.height, (ty + 1) * kTile);
+        for (int by = ty * kTile; by < yEnd; by += 4)
+            for (int bx = tx * kTile; bx < xEnd; bx += 4)
+                for (int py = by; py < std::min(yEnd, by + 4); ++py)
+                    for (int px = bx; px < std::min(xEnd, bx + 4); ++px)
+                        rays.push_back(pencils::PencilRay{cameraRay(px, py), 1.0, static_cast<int>(rays.size()), px, py, Rgb::Ones()});
         ctx.rays.camera += rays.size();
         ctx.pencilIds = fb.pencils.data();
         ctx.imageWidth = fb.width;

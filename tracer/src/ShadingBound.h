@@ -1,27 +1,30 @@
 #pragma once
 // How far the light a surface reflects can move when the shaded point moves by up to dp and
 // the normal by up to dn (the colour error of a paraxial hit, pencil-math: "Colour error follows
-// from the hit-point error times the shading gradient"). Each term of POV-Ray's lighting
-// (spotlight cone, distance fade, diffuse with brilliance, phong, specular, metallic tint) is
-// monotone in one cosine or distance, so its range over the uncertainty is the interval between
-// its values at the ends of that cosine's range: an enclosure, not a first-order estimate.
-// Gates that switch a term off (the light behind the surface, the phong cut-off) widen the
-// interval to zero where they could switch.
+// from the hit-point error times the shading gradient"). The shading (ExactTracer's lighting)
+// accumulates the bound beside its value when given a ShadingUncertainty: each of POV-Ray's
+// lighting terms (spotlight cone, distance fade, diffuse with brilliance, phong, specular,
+// metallic tint) is monotone in one cosine or distance, whose change is bounded by the
+// geometric bounds, and the changes of products are bounded term by term. Gates that switch a
+// term off (the light behind the surface, the phong cut-off) count the whole term where they
+// could switch. An enclosure, not a first-order estimate.
 #include "pencil/parser/Scene.h"
-
-#include <vector>
 
 namespace pencil::pencils {
 
-struct ShadingPoint {
-    Vec3 point, normal, view; // normal faces the viewer; view is the incoming ray direction
-    double pointError = 0, normalError = 0;
+struct ShadingUncertainty {
+    double pointError = 0, normalError = 0; // input: |dp|, |dn| bounds
+    Rgb bound = Rgb::Zero();                // output: |lighting(exact) - lighting(given)| per channel
+    bool ok = true;                         // false: no useful bound (the caller traces exactly)
 };
 
-// The bound on |lights(exact) - lights(predicted)| per channel for a surface whose shadows
-// toward every light are known clear. False when the uncertainty is too large for the bound to
-// mean anything (a light within the uncertainty of the point).
-bool lightingErrorBound(const std::vector<LightSource>& lights, const Finish& finish, const Rgb& pigment, double att,
-                        const ShadingPoint& at, Rgb& bound);
+// An upper bound of |c'^s - c^s| for |c' - c| <= delta, given v = c^s (c > 0, s > 0), using
+// e^y - 1 <= y + y^2 (y <= 1) and Bernoulli's inequality instead of further powers where the
+// change is small.
+double powerVariation(double c, double v, double s, double delta);
+
+// An upper bound of the change of a light's attenuation (spot cone and distance fade) when
+// the cosine to its axis moves by up to dCos and the distance by up to dDistance.
+double attenuationVariation(const LightSource& light, double cosSpot, double distance, double dCos, double dDistance);
 
 } // namespace pencil::pencils
