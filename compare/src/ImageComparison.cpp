@@ -91,7 +91,9 @@ ComparisonResult compareImages(const LinearImage& ours, const LinearImage& ref, 
             bool within = true;
             double pixelDiff = 0.0;
             for (int c = 0; c < 3; ++c) {
-                p.ours[c] = ours.rgb[i + c];
+                // An integer reference holds clipped values: compare ours clipped the same way
+                // (clipping moves a value by no more than it moves the bound's interval).
+                p.ours[c] = ref.floatingPoint ? ours.rgb[i + c] : std::clamp(ours.rgb[i + c], 0.0f, 1.0f);
                 p.ref[c] = ref.rgb[i + c];
                 double d = std::abs(double(p.ours[c]) - double(p.ref[c]));
                 if (std::isnan(d)) d = kInf; // a NaN pixel is as wrong as it gets
