@@ -1,14 +1,23 @@
 #!/usr/bin/python3
-"""Run time against error: pencil (exact mode) and the real POV-Ray 3.7, side by side.
+"""Run time against error: pencil mode over a tolerance sweep, exact mode and the real POV-Ray 3.7.
 
   scripts/bench.py [--quick] [--out DIR] [--scenes A.pov ...] [--sizes 1280x960 ...]
-                   [--threads N] [--repeat R]
+                   [--tolerances 0.125 0.25 ...] [--threads N] [--repeat R]
 
-For each scene (default: scenes/bench/*.pov) and size, the renderers run interleaved, R times
-each, with the same number of threads; the median wall time is reported. pencil's error is
-measured against POV-Ray's 16-bit linear reference (from `pencil reference`, deterministic,
-cached): max, mean, 99.9th percentile, and the share of pixels within 4 quanta. Writes
-DIR/bench.csv and DIR/bench.md. The binary is $PENCIL when set, else build/app/pencil.
+For each scene (default: scenes/bench/*.pov) and size, POV-Ray, pencil's exact mode and pencil
+mode at each tolerance run interleaved, R times each, with the same number of threads, each
+writing a 16-bit linear PNG; the median wall time is reported, with the peak memory of the
+process. Errors are measured against POV-Ray's 16-bit linear reference (`pencil reference`,
+deterministic, cached) from one more render of each configuration to EXR with its predicted
+error channels, through `pencil compare`: max, mean and 99.9th percentile of the difference, the
+share of pixels within the predicted bound plus 4 quanta, and the distribution of |pencil -
+exact| / bound. Rays per pixel: the nearest-hit searches through the whole scene (camera,
+reflected, refracted and shadow rays), and apart from them the searches through only the
+objects a pencil proved are the only ones in reach.
+
+Writes DIR/bench.csv, DIR/bench.md and DIR/bench.png (time against error per scene). A render
+that fails is reported as failed in the table. Without POV-Ray the script says how to install
+it and measures pencil alone. The binary is $PENCIL when set, else build/app/pencil.
 """
 import argparse
 import csv
@@ -23,114 +32,197 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-sys.path.insert(0, os.path.join(ROOT, "tests", "render"))
-from run_render_golden import read_png  # noqa: E402  (the project's 16-bit PNG reader)
-
-FLOOR = 4  # quanta of the 16-bit reference
+TOLERANCES = [0.125, 0.25, 0.5, 1, 2, 4]
+FIELDS = ["scene", "width", "height", "renderer", "tolerance", "threads", "seconds", "peak_mib", "rays",
+          "rays_per_pixel", "proven_per_pixel", "max_error", "p999_error", "mean_error", "within_bound", "bound_ratio_p99",
+          "bound_ratio_max", "status"]
 
 
 def timed(cmd, cwd=None):
+    """Wall seconds and peak resident MiB of one run (rusage of that child alone)."""
     start = time.perf_counter()
-    r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    _, status, usage = os.wait4(proc.pid, 0)
     elapsed = time.perf_counter() - start
-    if r.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}): {r.stderr[-500:]}")
-    return elapsed
+    err = proc.stderr.read().decode(errors="replace")
+    proc.stderr.close()
+    code = os.waitstatus_to_exitcode(status)
+    if code != 0:
+        raise RuntimeError(f"{os.path.basename(cmd[0])} exited {code}: {err.strip()[-300:]}")
+    return elapsed, usage.ru_maxrss / 1024.0
 
 
-def errors(ours, ref):
-    w1, h1, m1, a = read_png(ours)
-    w2, h2, m2, b = read_png(ref)
-    assert (w1, h1) == (w2, h2)
-    diffs = []
-    for y in range(h2):
-        for x in range(w2):
-            diffs.append(max(abs(a[y][x][c] - b[y][x][c]) for c in range(3)))
-    diffs.sort()
-    n = len(diffs)
-    p999 = diffs[min(n - 1, int(0.999 * n))]
-    within = sum(1 for d in diffs if d <= FLOOR) / n
-    return diffs[-1] / m2, p999 / m2, sum(diffs) / n / m2, within
+def compare(pencil, ours, ref, report):
+    r = subprocess.run([pencil, "compare", ours, ref, "--report", report, "--quiet"], capture_output=True, text=True)
+    if r.returncode not in (0, 1):
+        raise RuntimeError(f"pencil compare failed: {r.stderr.strip()[-300:]}")
+    with open(report) as f:
+        return json.load(f)
+
+
+def configurations(tolerances):
+    yield ("exact", "", ["--mode", "exact"])
+    for t in tolerances:
+        yield ("pencil", t, ["--mode", "pencil", "--tolerance", repr(t)])
+
+
+def measure(scene, size, args, pencil, povray, tmp):
+    name = os.path.splitext(os.path.basename(scene))[0]
+    w, h = size.lower().split("x")
+    dims = ["-W", w, "-H", h, "--threads", str(args.threads), "--quiet"]
+    rows = []
+    ref = None
+    if povray:
+        ref = os.path.join(tmp, f"{name}-{size}-ref.png")
+        subprocess.run([pencil, "reference", scene, "-o", ref, "-W", w, "-H", h, "--bits", "16", "--linear", "--quiet"],
+                       check=True)
+    # POV-Ray's restricted file access reads /tmp: give it a copy of the scene's folder.
+    pov_dir = os.path.join(tmp, name)
+    shutil.copytree(os.path.dirname(scene), pov_dir, dirs_exist_ok=True)
+    runs = {}
+    if povray:
+        runs[("povray", "")] = [povray, "+I" + os.path.basename(scene), "+O" + os.path.join(tmp, "pov.png"), "+W" + w,
+                                "+H" + h, "-A", "-D", f"+WT{args.threads}", "-GA", "+FN16", "File_Gamma=1.0"]
+    for renderer, tol, extra in configurations(args.tolerances):
+        runs[(renderer, tol)] = [pencil, "render", scene, "-o", os.path.join(tmp, "timed.png"), "--bits", "16",
+                                 "--linear"] + dims + extra
+    times = {k: [] for k in runs}
+    peaks = {k: 0.0 for k in runs}
+    failed = {}
+    for _ in range(args.repeat):  # interleaved, so all see the same machine state
+        for key, cmd in runs.items():
+            if key in failed:
+                continue
+            try:
+                t, m = timed(cmd, cwd=pov_dir if key[0] == "povray" else None)
+                times[key].append(t)
+                peaks[key] = max(peaks[key], m)
+            except RuntimeError as exc:
+                failed[key] = str(exc)
+    pixels = int(w) * int(h)
+    for key in runs:
+        renderer, tol = key
+        row = {"scene": name, "width": w, "height": h, "renderer": renderer, "tolerance": tol, "threads": args.threads,
+               "status": "ok"}
+        if key in failed:
+            row["status"] = "failed: " + failed[key].replace("|", "/").replace("\n", " ")[:120]
+            rows.append(row)
+            continue
+        row["seconds"] = f"{statistics.median(times[key]):.4f}"
+        row["peak_mib"] = f"{peaks[key]:.0f}"
+        if renderer == "povray":
+            row.update({"max_error": "0", "p999_error": "0", "mean_error": "0", "within_bound": "1"})
+            rows.append(row)
+            continue
+        # One more render, untimed, to EXR with the error channels, for the error analysis.
+        exr = os.path.join(tmp, f"{name}-{size}-{renderer}-{tol}.exr")
+        stats = os.path.join(tmp, "stats.json")
+        extra = runs[key][runs[key].index("--quiet") + 1:]
+        try:
+            subprocess.run([pencil, "render", scene, "-o", exr, "--stats-json", stats] + dims + extra, check=True,
+                           capture_output=True)
+        except subprocess.CalledProcessError as exc:
+            row["status"] = "failed: " + exc.stderr.decode(errors="replace").strip()[-120:]
+            rows.append(row)
+            continue
+        with open(stats) as f:
+            s = json.load(f)
+        # Rays that searched the scene, and rays that only met the objects a pencil proved
+        # were the only ones in reach (a far cheaper test).
+        row["rays"] = s["searches"]["scene"]
+        row["rays_per_pixel"] = f"{s['searches']['scene'] / pixels:.3f}"
+        row["proven_per_pixel"] = f"{s['searches']['list'] / pixels:.3f}"
+        if ref:
+            r = compare(pencil, exr, ref, os.path.join(tmp, "report.json"))
+            row.update({"max_error": f"{r['max_diff']:.3g}", "p999_error": f"{r['p999_diff']:.3g}",
+                        "mean_error": f"{r['mean_diff']:.3g}", "within_bound": f"{r['share_within']:.5f}"})
+        if renderer == "pencil":
+            exact_exr = os.path.join(tmp, f"{name}-{size}-exact-.exr")
+            b = compare(pencil, exr, exact_exr, os.path.join(tmp, "bound.json"))["bound_ratio"]
+            row["bound_ratio_p99"] = f"{b['p99'] or 0:.3g}"
+            row["bound_ratio_max"] = f"{b['max'] or 0:.3g}"
+        rows.append(row)
+    return rows
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="small sizes, one repetition")
+    ap.add_argument("--quick", action="store_true", help="small sizes, one repetition, two tolerances (< 5 minutes)")
     ap.add_argument("--out", default=os.path.join(ROOT, "out", "bench"))
     ap.add_argument("--scenes", nargs="*")
     ap.add_argument("--sizes", nargs="*")
+    ap.add_argument("--tolerances", nargs="*", type=float)
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--repeat", type=int, default=3)
     args = ap.parse_args()
     pencil = os.path.abspath(os.environ.get("PENCIL", os.path.join(ROOT, "build", "app", "pencil")))
+    if not os.access(pencil, os.X_OK):
+        sys.exit(f"bench: no pencil binary at {pencil} (build it with scripts/setup.sh, or set PENCIL)")
     povray = shutil.which("povray")
     if not povray:
-        sys.exit("bench: POV-Ray is not installed (scripts/setup.sh installs it)")
-    scenes = args.scenes or sorted(glob.glob(os.path.join(ROOT, "scenes", "bench", "*.pov")))
-    sizes = args.sizes or (["320x240"] if args.quick else ["1280x960"])
-    repeat = 1 if args.quick else args.repeat
+        print("bench: POV-Ray 3.7 is not installed (run scripts/setup.sh, or apt-get install povray "
+              "povray-includes); measuring pencil alone, without errors against it")
+    scenes = [os.path.abspath(s) for s in (args.scenes or sorted(glob.glob(os.path.join(ROOT, "scenes", "bench", "*.pov"))))]
+    args.sizes = args.sizes or (["320x240"] if args.quick else ["1280x960"])
+    args.tolerances = args.tolerances or ([0.5, 2] if args.quick else TOLERANCES)
+    if args.quick:
+        args.repeat = 1
     os.makedirs(args.out, exist_ok=True)
     rows = []
     with tempfile.TemporaryDirectory(prefix="pencil-bench-") as tmp:
         for scene in scenes:
-            scene = os.path.abspath(scene)
-            name = os.path.splitext(os.path.basename(scene))[0]
-            # POV-Ray's restricted file access reads /tmp: give it a copy of the scene's folder.
-            pov_dir = os.path.join(tmp, name)
-            shutil.copytree(os.path.dirname(scene), pov_dir, dirs_exist_ok=True)
-            for size in sizes:
-                w, h = size.lower().split("x")
-                ref = os.path.join(tmp, f"{name}-{size}-ref.png")
-                subprocess.run([pencil, "reference", scene, "-o", ref, "-W", w, "-H", h, "--bits", "16", "--linear",
-                                "--quiet"], check=True)
-                ours = os.path.join(tmp, f"{name}-{size}-ours.png")
-                stats = os.path.join(tmp, f"{name}-{size}-stats.json")
-                pencil_cmd = [pencil, "render", scene, "-o", ours, "-W", w, "-H", h, "--bits", "16", "--linear",
-                              "--threads", str(args.threads), "--quiet", "--stats-json", stats]
-                pov_cmd = [povray, "+I" + os.path.basename(scene), "+O" + os.path.join(tmp, "pov.png"), "+W" + w,
-                           "+H" + h, "-A", "-D", f"+WT{args.threads}", "-GA", "+FN16", "File_Gamma=1.0"]
-                times = {"exact": [], "povray": []}
-                for _ in range(repeat):  # interleaved, so both see the same machine state
-                    times["exact"].append(timed(pencil_cmd))
-                    times["povray"].append(timed(pov_cmd, cwd=pov_dir))
-                with open(stats) as f:
-                    s = json.load(f)
-                rays = sum(s["rays"].values())
-                mx, p999, mean, within = errors(ours, ref)
-                for renderer in ("exact", "povray"):
-                    rows.append({
-                        "scene": name, "width": w, "height": h, "renderer": renderer, "tolerance": "",
-                        "threads": args.threads, "seconds": f"{statistics.median(times[renderer]):.4f}",
-                        "rays": rays if renderer == "exact" else "",
-                        "max_error": f"{mx:.3g}" if renderer == "exact" else "0",
-                        "p999_error": f"{p999:.3g}" if renderer == "exact" else "0",
-                        "mean_error": f"{mean:.3g}" if renderer == "exact" else "0",
-                        "within_bound": f"{within:.5f}" if renderer == "exact" else "1",
-                    })
-                ratio = statistics.median(times["povray"]) / statistics.median(times["exact"])
-                print(f"{name:14s} {size:>9s}  exact {statistics.median(times['exact']):7.3f} s  povray "
-                      f"{statistics.median(times['povray']):7.3f} s  ({ratio:.2f}x)  max error {mx:.3g}  "
-                      f"within {within * 100:.3f} %")
-    fields = ["scene", "width", "height", "renderer", "tolerance", "threads", "seconds", "rays", "max_error",
-              "p999_error", "mean_error", "within_bound"]
+            for size in args.sizes:
+                for r in measure(scene, size, args, pencil, povray, tmp):
+                    rows.append(r)
+                    print(f"{r['scene']:14s} {size:>9s} {r['renderer']:7s} {str(r['tolerance']):>6s} "
+                          f"{r.get('seconds', '-'):>8s} s  rays/px {r.get('rays_per_pixel', '-'):>6s}  "
+                          f"max error {r.get('max_error', '-'):>9s}  within {r.get('within_bound', '-'):>8s}  "
+                          f"{r['status'] if r['status'] != 'ok' else ''}", flush=True)
     with open(os.path.join(args.out, "bench.csv"), "w", newline="") as f:
-        wr = csv.DictWriter(f, fieldnames=fields)
+        wr = csv.DictWriter(f, fieldnames=FIELDS)
         wr.writeheader()
         wr.writerows(rows)
-    with open(os.path.join(args.out, "bench.md"), "w") as f:
-        f.write("| scene | size | threads | pencil exact (s) | POV-Ray 3.7 (s) | speed-up | max error | within 4/65535 |\n")
-        f.write("|---|---|---|---|---|---|---|---|\n")
-        for i in range(0, len(rows), 2):
-            e, p = rows[i], rows[i + 1]
-            f.write(f"| {e['scene']} | {e['width']}x{e['height']} | {e['threads']} | {e['seconds']} | {p['seconds']} | "
-                    f"{float(p['seconds']) / float(e['seconds']):.2f}x | {e['max_error']} | "
-                    f"{float(e['within_bound']) * 100:.3f} % |\n")
+    write_table(rows, os.path.join(args.out, "bench.md"))
     plot(rows, os.path.join(args.out, "bench.png"))
     print(f"wrote {os.path.join(args.out, 'bench.csv')}, bench.md and bench.png")
 
 
+def write_table(rows, path):
+    def pov_seconds(r):
+        for p in rows:
+            if p["scene"] == r["scene"] and p["width"] == r["width"] and p["renderer"] == "povray" and "seconds" in p:
+                return float(p["seconds"])
+        return None
+
+    def exact_seconds(r):
+        for p in rows:
+            if p["scene"] == r["scene"] and p["width"] == r["width"] and p["renderer"] == "exact" and "seconds" in p:
+                return float(p["seconds"])
+        return None
+
+    with open(path, "w") as f:
+        f.write("| scene | size | renderer | tolerance | seconds | vs POV-Ray | vs exact | rays/pixel (proven) | "
+                "peak MiB | max error | p99.9 error | within bound | diff/bound p99, max |\n")
+        f.write("|---|---|---|---|---|---|---|---|---|---|---|---|---|\n")
+        for r in rows:
+            if r["status"] != "ok":
+                f.write(f"| {r['scene']} | {r['width']}x{r['height']} | {r['renderer']} | {r['tolerance']} | "
+                        f"{r['status']} | | | | | | | | |\n")
+                continue
+            s = float(r["seconds"])
+            pov, ex = pov_seconds(r), exact_seconds(r)
+            vs_pov = f"{pov / s:.2f}x" if pov and r["renderer"] != "povray" else ""
+            vs_exact = f"{ex / s:.2f}x" if ex and r["renderer"] == "pencil" else ""
+            within = f"{float(r['within_bound']) * 100:.3f} %" if r.get("within_bound") else ""
+            ratio = f"{r['bound_ratio_p99']}, {r['bound_ratio_max']}" if r.get("bound_ratio_max") else ""
+            f.write(f"| {r['scene']} | {r['width']}x{r['height']} | {r['renderer']} | {r['tolerance']} | {s:.3f} | "
+                    f"{vs_pov} | {vs_exact} | {r.get('rays_per_pixel', '')} ({r.get('proven_per_pixel', '')}) | "
+                    f"{r.get('peak_mib', '')} | "
+                    f"{r.get('max_error', '')} | {r.get('p999_error', '')} | {within} | {ratio} |\n")
+
+
 def plot(rows, path):
-    """Time against error per scene: one point per renderer and size (POV-Ray at zero error)."""
+    """Time against error per scene: pencil's tolerance sweep as a line, exact mode and POV-Ray as markers."""
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -138,22 +230,32 @@ def plot(rows, path):
     except ImportError:
         print("bench: matplotlib is missing (scripts/setup.sh installs python3-matplotlib); no plot written")
         return
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    scenes = sorted({r["scene"] for r in rows})
-    for i, scene in enumerate(scenes):
-        colour = f"C{i}"
-        for r in (r for r in rows if r["scene"] == scene):
-            err = max(float(r["max_error"]), 1e-6)  # POV-Ray is the reference: drawn at the floor
-            marker = "s" if r["renderer"] == "povray" else "o"
-            ax.loglog(float(r["seconds"]), err, marker, color=colour, markersize=8,
-                      label=f"{scene} ({r['renderer']}, {r['width']}x{r['height']})")
-    ax.set_xlabel("wall time (s, median)")
-    ax.set_ylabel("max error against POV-Ray 3.7 (linear)")
-    ax.set_title("pencil exact mode (circles) and POV-Ray 3.7 (squares)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7)
+    ok = [r for r in rows if r["status"] == "ok" and r.get("max_error")]
+    keys = sorted({(r["scene"], r["width"], r["height"]) for r in ok})
+    if not keys:
+        return
+    fig, axes = plt.subplots(1, len(keys), figsize=(4.2 * len(keys), 4), squeeze=False)
+    floor = 1e-6  # POV-Ray is the reference: drawn at the floor
+    for ax, (scene, w, h) in zip(axes[0], keys):
+        mine = [r for r in ok if (r["scene"], r["width"], r["height"]) == (scene, w, h)]
+        sweep = sorted((r for r in mine if r["renderer"] == "pencil"), key=lambda r: float(r["tolerance"]))
+        ax.loglog([float(r["seconds"]) for r in sweep], [max(float(r["p999_error"]), floor) for r in sweep], "o-",
+                  color="C0", label="pencil (tolerance sweep)")
+        for r in sweep:
+            ax.annotate(f"T={r['tolerance']}", (float(r["seconds"]), max(float(r["p999_error"]), floor)), fontsize=7,
+                        xytext=(3, 3), textcoords="offset points")
+        for r in mine:
+            if r["renderer"] == "exact":
+                ax.loglog(float(r["seconds"]), max(float(r["p999_error"]), floor), "s", color="C1", label="exact mode")
+            if r["renderer"] == "povray":
+                ax.loglog(float(r["seconds"]), floor, "^", color="C2", label="POV-Ray 3.7")
+        ax.set_title(f"{scene} {w}x{h}", fontsize=9)
+        ax.set_xlabel("wall time (s, median)")
+        ax.set_ylabel("p99.9 |diff| against POV-Ray (linear)")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=7)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=100)
 
 
 if __name__ == "__main__":

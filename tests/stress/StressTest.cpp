@@ -549,26 +549,53 @@ struct Rendered {
     RenderStats stats;
 };
 
-Rendered renderFinite(const std::string& name, const std::string& sdl) {
-    auto p = test::parseText(sdl);
-    RenderOptions o;
-    o.width = 16;
-    o.height = 12;
-    RenderStats stats;
-    Framebuffer fb = renderExact(p.scene, o, &stats);
-    REQUIRE(fb.rgb.size() == std::size_t(16 * 12 * 3));
+long nonFinite(const Framebuffer& fb, double& maxv) {
     long bad = 0;
-    double maxv = 0;
     for (float v : fb.rgb) {
         if (!std::isfinite(v)) ++bad;
         else maxv = std::max(maxv, double(std::abs(v)));
     }
-    std::cout << "[stress] render " << name << ": " << bad << " non-finite values, nonFinitePixels "
-              << stats.nonFinitePixels << ", max |value| " << maxv << ", rays camera/reflect/refract/shadow "
+    for (float e : fb.error) bad += !std::isfinite(e) || e < 0;
+    return bad;
+}
+
+// Renders in exact mode and in pencil mode: both finite, and every pencil pixel within its
+// predicted bound of the exact one (plus float rounding of the stored values).
+Rendered renderFinite(const std::string& name, const std::string& sdl) {
+    auto p = test::parseText(sdl);
+    RenderOptions o;
+    o.width = 48;
+    o.height = 36;
+    RenderStats stats, pencilStats;
+    Framebuffer fb = renderExact(p.scene, o, &stats);
+    Framebuffer pf = renderPencil(p.scene, o, &pencilStats);
+    REQUIRE(fb.rgb.size() == std::size_t(48 * 36 * 3));
+    REQUIRE(pf.rgb.size() == fb.rgb.size());
+    double maxv = 0;
+    long bad = nonFinite(fb, maxv), badPencil = nonFinite(pf, maxv);
+    long outside = 0, bounded = 0;
+    double worstRatio = 0;
+    for (std::size_t i = 0; i < fb.rgb.size(); ++i) {
+        double d = std::abs(double(pf.rgb[i]) - double(fb.rgb[i]));
+        double rounding = 2e-7 * std::max(1.0, std::abs(double(fb.rgb[i])));
+        outside += d > pf.error[i] + rounding;
+        if (pf.error[i] > rounding) {
+            ++bounded;
+            worstRatio = std::max(worstRatio, d / pf.error[i]);
+        }
+    }
+    std::cout << "[stress] render " << name << ": " << bad << "/" << badPencil
+              << " non-finite values (exact/pencil), max |value| " << maxv << ", rays camera/reflect/refract/shadow "
               << stats.cameraRays << "/" << stats.reflectionRays << "/" << stats.refractionRays << "/"
-              << stats.shadowRays << std::endl;
+              << stats.shadowRays << "; pencil: " << pencilStats.pencil.pencils << " proven, "
+              << pencilStats.pencil.splits << " splits, " << pencilStats.pencil.exactRays << " rays traced exactly, "
+              << pencilStats.pencil.paraxialHits << " from matrices; worst |pencil - exact| / bound " << worstRatio
+              << " over " << bounded << " bounded values, " << outside << " outside" << std::endl;
     CHECK(bad == 0);
+    CHECK(badPencil == 0);
     CHECK(stats.nonFinitePixels == 0);
+    CHECK(pencilStats.nonFinitePixels == 0);
+    CHECK(outside == 0);
     return {fb, stats};
 }
 

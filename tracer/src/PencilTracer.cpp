@@ -59,6 +59,26 @@ bool seenFromOutside(const Primitive& p, const std::vector<PencilRay>& rays, con
     return true;
 }
 
+// How far the exact tracer's computed hit can lie from the true surface, along the ray: the
+// sphere's roots lose |o - c|^2 eps / h to cancellation (h the half chord), a plane's t its
+// cancellation in n.o + d; both lose (|o| + t) eps in o + t d. A shadow ray toward a light at
+// cosine c from a point inside by E meets the surface again at depth E / c: the self-shadow
+// argument below holds only where that stays under the shadow tolerance. Other kinds: none.
+double hitPrecision(const Primitive& p, const Ray& ray, const Vec3& hit) {
+    constexpr double eps = 4.0 * 1.1102230246251565e-16;
+    double t = (hit - ray.origin).norm();
+    if (p.kind == PrimitiveKind::Sphere) {
+        double h = std::abs((hit - p.centre).dot(ray.direction));
+        return eps * (((ray.origin - p.centre).squaredNorm() + p.radius * p.radius) / std::max(h, 1e-300) +
+                      ray.origin.norm() + t + p.centre.norm());
+    }
+    if (p.kind == PrimitiveKind::Plane) {
+        double nd = std::abs(p.normal.dot(ray.direction));
+        return eps * ((std::abs(p.normal.dot(ray.origin)) + std::abs(p.planeD)) / std::max(nd, 1e-300) + ray.origin.norm() + t);
+    }
+    return INFINITY;
+}
+
 // A surface that sends no rays on: no reflection and nothing to see through.
 bool sendsNoRays(const Primitive& p) {
     if (!p.texture) return true;
@@ -350,6 +370,11 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
             if (state[i]) radius = std::max(radius, (hits[i].point - centre).norm() + (state[i] == 2 ? predicted[i].pointError : 0.0));
         radius = radius * (1.0 + 1e-9) + 1e-12;
         const bool outside = seenFromOutside(surface, rays, hits, state);
+        std::vector<double>& precision = f.precision;
+        precision.assign(n, INFINITY);
+        if (outside)
+            for (std::size_t i = 0; i < n; ++i)
+                if (state[i]) precision[i] = hitPrecision(surface, rays[i].ray, hits[i].point);
         for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
             const LightSource& light = scene_.lights[li];
             if (light.shadowless) continue;
@@ -367,8 +392,23 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
                     if (shadowCone(light.position, centre, radius, cone))
                         complete = geometry_.objectsMeeting(cone, true, kOccluderLimit, found);
                 }
-                // A convex surface seen from outside does not shadow its own lit side.
-                if (complete && outside) found.erase(std::remove(found.begin(), found.end(), &surface), found.end());
+                // A convex surface seen from outside does not shadow its own lit side, where the
+                // exact hits are precise enough that a shadow ray cannot meet it again beyond
+                // the shadow tolerance (points with n.L under POV-Ray's epsilon cast none).
+                bool selfClear = outside;
+                for (std::size_t i = 0; i < n && selfClear; ++i) {
+                    if (!state[i]) continue;
+                    Vec3 toLight = light.parallel ? Vec3(-(light.pointAt - light.position).normalized())
+                                                  : Vec3((light.position - hits[i].point).normalized());
+                    Vec3 normal = state[i] == 2 ? predicted[i].normal : exact::facingNormal(hits[i], rays[i].ray);
+                    double spread = state[i] == 2 ? predicted[i].normalError + 2.0 * predicted[i].pointError /
+                                                                                      (light.position - hits[i].point).norm()
+                                                  : 0.0;
+                    double c = normal.dot(toLight);
+                    if (c + spread < exact::kEpsilon) continue; // casts no shadow ray
+                    selfClear = precision[i] / std::max(c - spread, exact::kEpsilon) < 0.1 * exact::kSmallTolerance;
+                }
+                if (complete && selfClear) found.erase(std::remove(found.begin(), found.end(), &surface), found.end());
                 clear = complete && found.empty();
             }
             if (clear) {

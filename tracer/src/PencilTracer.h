@@ -52,6 +52,7 @@ struct PencilFrame {
     std::vector<exact::Hit> hits;
     std::vector<ParaxialPrediction> predicted;
     std::vector<char> state;
+    std::vector<double> precision;
     std::vector<std::size_t> order;
     std::vector<exact::SurfaceResponse> responses;
     std::vector<int> responseOf;
