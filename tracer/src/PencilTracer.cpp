@@ -258,17 +258,29 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     const std::vector<const Primitive*> only{&surface};
     if (from == &surface && departs(surface, rays)) return false;
 
+    // A sphere: every ray must meet it (POV-Ray's half-chord test with margin) before any hit
+    // is worth computing.
+    if (surface.kind == PrimitiveKind::Sphere && surface.clips.empty()) {
+        const double r2 = surface.radius * surface.radius;
+        for (const PencilRay& r : rays) {
+            Vec3 oc = surface.centre - r.ray.origin;
+            double tca = oc.dot(r.ray.direction);
+            if (r2 - (oc.squaredNorm() - tca * tca) <= 1e-9 * (1.0 + r2)) return false;
+        }
+    }
+
     // A bounded surface: nothing else may lie in the cone before its far side.
+    bool proven = false;
     if (!surface.bounds.infinite()) {
         bool ball = surface.kind == PrimitiveKind::Sphere && surface.clips.empty();
         Vec3 c = ball ? surface.centre : Vec3(0.5 * (surface.bounds.min + surface.bounds.max));
         double r = ball ? surface.radius : 0.5 * (surface.bounds.max - surface.bounds.min).norm();
         double far = (c - cone.apex).dot(cone.axis) + r - cone.setBack;
-        if (!outOfReach(cone, std::max(far, 0.0), surface, from, rays, ctx)) return false;
+        // Nothing before the far side: proven without the hits; else the hits may still be.
+        proven = outOfReach(cone, std::max(far, 0.0), surface, from, rays, ctx);
     }
 
     // A plane: its depth along each ray is a closed form, so prove before computing hits.
-    bool proven = false;
     if (surface.kind == PrimitiveKind::Plane && surface.clips.empty()) {
         double farthest = 0.0;
         for (const PencilRay& r : rays) {
@@ -348,7 +360,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         farthest = std::max(farthest, (hits[i].point - rays[i].ray.origin).norm() +
                                           (state[i] == 2 ? predicted[i].pointError : 0.0));
     }
-    if (!proven && surface.bounds.infinite() && !outOfReach(cone, farthest, surface, from, rays, ctx)) return false;
+    if (!proven && !outOfReach(cone, farthest, surface, from, rays, ctx)) return false;
     markPencil(rays, camera, ctx);
 
     // Shadow volumes of all shaded points toward each light.
@@ -438,7 +450,6 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         const PencilRay& r = rays[i];
         if (state[i] == 2) {
             const ParaxialPrediction& p = predicted[i];
-            const Texture& tex = *surface.texture;
             Rgb bound = Rgb::Zero(), local = Rgb::Zero();
             bool ok = allClear && checker.constantNear(p.point, p.pointError);
             if (ok) {

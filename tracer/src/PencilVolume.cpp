@@ -30,7 +30,7 @@ bool RayCone::mayMeetBall(const Vec3& c, double r) const {
     r += kMargin * (r + (c - apex).norm());
     Vec3 v = c - apex;
     double z = v.dot(axis);
-    if (z < -r || z - r > length) return false;
+    if (z + r < start || z - r > length) return false;
     double perp = (v - z * axis).norm();
     // Signed distance to the lateral surface, a lower bound of the true distance where the
     // nearest point is the apex.
@@ -39,16 +39,17 @@ bool RayCone::mayMeetBall(const Vec3& c, double r) const {
 
 bool RayCone::mayMeetUnbounded(const Primitive& p) const {
     if (p.kind != exact::PrimitiveKind::Plane || !p.clips.empty()) return true;
-    // The truncated cone is the hull of its apex and its end disk: a linear function takes its
-    // extremes there.
+    // The truncated cone is the hull of its two end disks: a linear function takes its
+    // extremes on their rims.
     const Vec3& n = p.normal;
     double fa = n.dot(apex) + p.planeD;
     double along = n.dot(axis);
     double across = (n - along * axis).norm();
-    double fc = fa + length * along;
-    double spread = length * (sinHalfAngle / cosHalfAngle) * across;
-    double lo = std::min(fa, fc - spread), hi = std::max(fa, fc + spread);
-    double m = kMargin * (std::abs(fa) + std::abs(fc) + spread + 1.0);
+    double tanA = sinHalfAngle / cosHalfAngle;
+    double f0 = fa + start * along, f1 = fa + length * along;
+    double s0 = start * tanA * across, s1 = length * tanA * across;
+    double lo = std::min(f0 - s0, f1 - s1), hi = std::max(f0 + s0, f1 + s1);
+    double m = kMargin * (std::abs(fa) + std::abs(f1) + s1 + 1.0);
     return lo <= m && hi >= -m;
 }
 
@@ -83,6 +84,7 @@ bool coneOfRays(const std::vector<Ray>& rays, RayCone& cone) {
     cone.cosHalfAngle = cosA;
     cone.sinHalfAngle = sinA;
     cone.setBack = back + reach;
+    cone.start = std::max(0.0, back - reach); // no ray has a point behind its origin
     cone.length = cone.setBack + 1.01 * exact::kMaxDistance;
     return true;
 }

@@ -15,11 +15,11 @@ using exact::Primitive;
 using exact::Ray;
 
 // A truncated circular cone: every point whose axial coordinate from the apex lies in
-// [0, length] and whose angle from the axis is at most the half-angle.
+// [start, length] and whose angle from the axis is at most the half-angle.
 struct RayCone {
     Vec3 apex = Vec3::Zero(), axis = Vec3::UnitZ();
     double cosHalfAngle = 1, sinHalfAngle = 0;
-    double length = 0;
+    double start = 0, length = 0;
     double setBack = 0; // axial coordinate of the rays' origins' ball's far side: a ray at depth t
                         // lies at axial coordinate <= setBack + t
 
