@@ -215,8 +215,9 @@ def write_table(rows, path):
             vs_exact = f"{ex / s:.2f}x" if ex and r["renderer"] == "pencil" else ""
             within = f"{float(r['within_bound']) * 100:.3f} %" if r.get("within_bound") else ""
             ratio = f"{r['bound_ratio_p99']}, {r['bound_ratio_max']}" if r.get("bound_ratio_max") else ""
+            rays = f"{r['rays_per_pixel']} ({r['proven_per_pixel']})" if r.get("rays_per_pixel") else ""
             f.write(f"| {r['scene']} | {r['width']}x{r['height']} | {r['renderer']} | {r['tolerance']} | {s:.3f} | "
-                    f"{vs_pov} | {vs_exact} | {r.get('rays_per_pixel', '')} ({r.get('proven_per_pixel', '')}) | "
+                    f"{vs_pov} | {vs_exact} | {rays} | "
                     f"{r.get('peak_mib', '')} | "
                     f"{r.get('max_error', '')} | {r.get('p999_error', '')} | {within} | {ratio} |\n")
 
@@ -239,16 +240,16 @@ def plot(rows, path):
     for ax, (scene, w, h) in zip(axes[0], keys):
         mine = [r for r in ok if (r["scene"], r["width"], r["height"]) == (scene, w, h)]
         sweep = sorted((r for r in mine if r["renderer"] == "pencil"), key=lambda r: float(r["tolerance"]))
-        ax.loglog([float(r["seconds"]) for r in sweep], [max(float(r["p999_error"]), floor) for r in sweep], "o-",
+        ax.semilogy([float(r["seconds"]) for r in sweep], [max(float(r["p999_error"]), floor) for r in sweep], "o-",
                   color="C0", label="pencil (tolerance sweep)")
         for r in sweep:
             ax.annotate(f"T={r['tolerance']}", (float(r["seconds"]), max(float(r["p999_error"]), floor)), fontsize=7,
                         xytext=(3, 3), textcoords="offset points")
         for r in mine:
             if r["renderer"] == "exact":
-                ax.loglog(float(r["seconds"]), max(float(r["p999_error"]), floor), "s", color="C1", label="exact mode")
+                ax.semilogy(float(r["seconds"]), max(float(r["p999_error"]), floor), "s", color="C1", label="exact mode")
             if r["renderer"] == "povray":
-                ax.loglog(float(r["seconds"]), floor, "^", color="C2", label="POV-Ray 3.7")
+                ax.semilogy(float(r["seconds"]), floor, "^", color="C2", label="POV-Ray 3.7")
         ax.set_title(f"{scene} {w}x{h}", fontsize=9)
         ax.set_xlabel("wall time (s, median)")
         ax.set_ylabel("p99.9 |diff| against POV-Ray (linear)")
