@@ -7,23 +7,10 @@ namespace pencil::pencils {
 
 namespace {
 
-// A box's bounding ball: the tests below are exact for balls and so conservative for boxes.
-void ballOf(const Aabb& box, Vec3& centre, double& radius) {
-    centre = 0.5 * (box.min + box.max);
-    radius = 0.5 * (box.max - box.min).norm();
-}
-
 // Relative margin for rounding in the tests (they decide topology, so err on "may meet").
 constexpr double kMargin = 1e-9;
 
 } // namespace
-
-bool RayCone::mayMeet(const Aabb& box) const {
-    Vec3 c;
-    double r;
-    ballOf(box, c, r);
-    return mayMeetBall(c, r);
-}
 
 bool RayCone::mayMeetBall(const Vec3& c, double r) const {
     if (!std::isfinite(r)) return true;
@@ -100,13 +87,6 @@ bool shadowCone(const Vec3& light, const Vec3& centre, double radius, RayCone& c
     cone.cosHalfAngle = std::sqrt(1.0 - sinA * sinA);
     cone.length = d + radius;
     return true;
-}
-
-bool ShadowCapsule::mayMeet(const Aabb& box) const {
-    Vec3 c;
-    double r;
-    ballOf(box, c, r);
-    return mayMeetBall(c, r);
 }
 
 bool ShadowCapsule::mayMeetBall(const Vec3& c, double r) const {

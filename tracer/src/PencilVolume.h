@@ -23,7 +23,6 @@ struct RayCone {
     double setBack = 0; // axial coordinate of the rays' origins' ball's far side: a ray at depth t
                         // lies at axial coordinate <= setBack + t
 
-    bool mayMeet(const Aabb& box) const;
     bool mayMeetBall(const Vec3& centre, double radius) const;
     // Planes are tested exactly; other unbounded objects always may meet.
     bool mayMeetUnbounded(const Primitive& p) const;
@@ -46,17 +45,23 @@ struct ShadowCapsule {
     Vec3 start = Vec3::Zero(), direction = Vec3::UnitZ();
     double length = 0, radius = 0;
 
-    bool mayMeet(const Aabb& box) const;
     bool mayMeetBall(const Vec3& centre, double radius) const;
     bool mayMeetUnbounded(const Primitive& p) const;
 };
+
+// A volume's test against a box, through the box's bounding ball (the volumes' tests are exact
+// for balls, and so conservative for boxes).
+template <class Volume>
+bool mayMeetBox(const Volume& v, const Aabb& box) {
+    return v.mayMeetBall(0.5 * (box.min + box.max), 0.5 * (box.max - box.min).norm());
+}
 
 // A volume's test against a bounded top-level object: its own sphere where it is one, else
 // its bounding box.
 template <class Volume>
 bool mayMeetObject(const Volume& v, const Primitive& p) {
     if (p.kind == exact::PrimitiveKind::Sphere && p.clips.empty()) return v.mayMeetBall(p.centre, p.radius * (1 + 1e-9));
-    return v.mayMeet(p.bounds);
+    return mayMeetBox(v, p.bounds);
 }
 
 } // namespace pencil::pencils

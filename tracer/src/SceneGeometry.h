@@ -30,8 +30,8 @@ public:
     // Every top-level object whose bounds may meet `volume` (a conservative test), appended to
     // `out`; objects with no_shadow are left out for shadow volumes. Returns false, with `out`
     // incomplete, as soon as more than `limit` were found.
-    // (Volume provides mayMeet(box), mayMeetBall(centre, radius), mayMeetUnbounded(primitive)
-    // and mayMeetObject(volume, primitive) is found by argument-dependent lookup.)
+    // (Volume provides mayMeetBall(centre, radius) and mayMeetUnbounded(primitive);
+    // mayMeetBox and mayMeetObject are found by argument-dependent lookup.)
     template <class Volume>
     bool objectsMeeting(const Volume& volume, bool shadowRay, std::size_t limit, std::vector<const Primitive*>& out) const;
 
@@ -67,7 +67,7 @@ bool SceneGeometry::objectsMeeting(const Volume& volume, bool shadowRay, std::si
     stack[top++] = 0;
     while (top > 0) {
         const Node& n = nodes_[stack[--top]];
-        if (!volume.mayMeet(n.box)) continue;
+        if (!mayMeetBox(volume, n.box)) continue;
         if (n.left < 0) {
             for (int i = n.first; i < n.first + n.count; ++i) {
                 const Primitive* p = ordered_[i];
