@@ -62,6 +62,7 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
         << ", \"background_rays\": " << s.pencil.backgroundRays
         << ", \"shadow_volumes_clear\": " << s.pencil.shadowVolumesClear
         << ", \"shadow_volumes_blocked\": " << s.pencil.shadowVolumesBlocked
+        << ", \"lights_culled\": " << s.pencil.lightsCulled
         << ", \"matrices\": {\"transfer\": " << s.pencil.transferMatrices << ", \"surface\": " << s.pencil.surfaceMatrices
         << "}, \"retraced_pixels\": " << s.pencil.retracedPixels << "},\n"
         << " \"non_finite_pixels\": " << s.nonFinitePixels << ",\n"
@@ -299,7 +300,7 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          "hits        %llu from matrices (%llu over the tolerance, then exact), %llu exact on a proven "
                          "surface, %llu rays to the background, %llu rays traced exactly, %llu pixels retraced\n"
                          "matrices    %llu transfer, %llu surface\n"
-                         "shadows     %llu volumes clear, %llu with occluders\n",
+                         "shadows     %llu volumes clear, %llu with occluders; %llu lights culled (outside a spot cone)\n",
                          static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
                          stats.tolerance, static_cast<unsigned long long>(p.paraxialHits),
                          static_cast<unsigned long long>(p.paraxialFallbacks), static_cast<unsigned long long>(p.surfaceHits),
@@ -307,7 +308,8 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          static_cast<unsigned long long>(p.retracedPixels), static_cast<unsigned long long>(p.transferMatrices),
                          static_cast<unsigned long long>(p.surfaceMatrices),
                          static_cast<unsigned long long>(p.shadowVolumesClear),
-                         static_cast<unsigned long long>(p.shadowVolumesBlocked));
+                         static_cast<unsigned long long>(p.shadowVolumesBlocked),
+                         static_cast<unsigned long long>(p.lightsCulled));
         }
     }
     if (!out.statsJson.empty()) writeStatsJson(out.statsJson, stats, parseS, writeS, fb.width, fb.height);

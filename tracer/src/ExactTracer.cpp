@@ -172,6 +172,7 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     Rgb result = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
     if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)
         for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+            if (i < 64 && (hints.culledLights >> i & 1u)) continue;
             bool clear = i < 64 && (hints.clearLights >> i & 1u);
             result += lightContribution(scene_.lights[i], clear, hints, hit.point, normal, ray, interiors, C, finish, att,
                                         counters, scratch, uncertainty);

@@ -59,11 +59,13 @@ struct SurfaceResponse {
     int count = 0;
 };
 
-// What a caller already knows about shadows at a hit: lights whose shadow volume holds no
-// occluder (bit i: light i; those need no shadow ray), and, for the others, a list that holds
-// every object a shadow ray could meet (searched instead of the whole scene), or null.
+// What a caller already knows about lights and shadows at a hit: lights whose shadow volume
+// holds no occluder (bit i: light i; those need no shadow ray), lights that cannot reach it at
+// all, and, for the others, a list that holds every object a shadow ray could meet (searched
+// instead of the whole scene), or null.
 struct ShadowHints {
     std::uint64_t clearLights = 0;
+    std::uint64_t culledLights = 0; // lights known to give nothing here (outside a spotlight's cone)
     const std::vector<const Primitive*>* occluders = nullptr;
 };
 

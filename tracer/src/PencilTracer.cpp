@@ -79,6 +79,20 @@ double hitPrecision(const Primitive& p, const Ray& ray, const Vec3& hit) {
     return INFINITY;
 }
 
+// Every point of the ball lies outside a spotlight's falloff cone (or behind it), where its
+// attenuation is exactly zero (POV-Ray's spline is 0 below cos(falloff)).
+bool outsideSpotCone(const LightSource& light, const Vec3& centre, double radius) {
+    if (!light.spotlight || light.parallel || light.falloff < light.radius) return false;
+    if (!(std::cos(light.radius * M_PI / 180.0) > 0.0)) return false;
+    Vec3 v = centre - light.position;
+    double d = v.norm();
+    if (!(radius < 0.99 * d)) return false;
+    Vec3 spotDir = (light.pointAt - light.position).normalized();
+    double angle = std::acos(std::clamp(v.dot(spotDir) / d, -1.0, 1.0));
+    double nearest = angle - std::asin(radius / d) - 1e-9;
+    return nearest > std::min(light.falloff * M_PI / 180.0, M_PI / 2) + 1e-9;
+}
+
 // A surface that sends no rays on: no reflection and nothing to see through.
 bool sendsNoRays(const Primitive& p) {
     if (!p.texture) return true;
@@ -389,6 +403,11 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
                 if (state[i]) precision[i] = hitPrecision(surface, rays[i].ray, hits[i].point);
         for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
             const LightSource& light = scene_.lights[li];
+            if (li < 64 && outsideSpotCone(light, centre, radius)) {
+                hints.culledLights |= std::uint64_t(1) << li;
+                ++ctx.stats.lightsCulled;
+                continue;
+            }
             if (light.shadowless) continue;
             bool clear = false;
             std::vector<const Primitive*>& found = f.found;

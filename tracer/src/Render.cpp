@@ -96,6 +96,7 @@ void PencilStats::add(const PencilStats& o) {
     backgroundRays += o.backgroundRays;
     shadowVolumesClear += o.shadowVolumesClear;
     shadowVolumesBlocked += o.shadowVolumesBlocked;
+    lightsCulled += o.lightsCulled;
     transferMatrices += o.transferMatrices;
     surfaceMatrices += o.surfaceMatrices;
     retracedPixels += o.retracedPixels;
