@@ -59,6 +59,7 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
         << " \"pencil\": {\"pencils\": " << s.pencil.pencils << ", \"splits\": " << s.pencil.splits
         << ", \"exact_rays\": " << s.pencil.exactRays << ", \"surface_hits\": " << s.pencil.surfaceHits
         << ", \"paraxial_hits\": " << s.pencil.paraxialHits << ", \"paraxial_fallbacks\": " << s.pencil.paraxialFallbacks
+
         << ", \"background_rays\": " << s.pencil.backgroundRays
         << ", \"shadow_volumes_clear\": " << s.pencil.shadowVolumesClear
         << ", \"shadow_volumes_blocked\": " << s.pencil.shadowVolumesBlocked
@@ -297,7 +298,8 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
             const PencilStats& p = stats.pencil;
             std::fprintf(stderr,
                          "pencils     %llu proven, %llu splits; tolerance %g steps\n"
-                         "hits        %llu from matrices (%llu over the tolerance, then exact), %llu exact on a proven "
+                         "hits        %llu from matrices sharing their sub-pencil's shading (%llu over the tolerance, "
+                         "then exact), %llu exact on a proven "
                          "surface, %llu rays to the background, %llu rays traced exactly, %llu pixels retraced\n"
                          "matrices    %llu transfer, %llu surface\n"
                          "shadows     %llu volumes clear, %llu with occluders; %llu lights culled (outside a spot cone)\n",

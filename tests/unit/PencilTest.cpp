@@ -136,7 +136,7 @@ TEST_CASE("paraxial hits: rays near the silhouette are not predicted", "[pencil]
     }
 }
 
-TEST_CASE("shading bound: the lighting of every point and normal within reach lies within it", "[pencil]") {
+TEST_CASE("shading bound: the lighting of every point, normal and view within reach lies within it", "[pencil]") {
     Setup s = load(R"(
         light_source { <-4, 6, -5> color rgb <1, 0.9, 0.8> }
         light_source { <5, 3, -2> color rgb 0.6 spotlight point_at <0, 0, 0> radius 8 falloff 14 tightness 3 }
@@ -167,11 +167,13 @@ TEST_CASE("shading bound: the lighting of every point and normal within reach li
         if (view.dot(n) >= -0.05) continue;
         Vec3 point = n; // on the unit sphere
         double dp = std::pow(10.0, -4 + 2 * std::abs(uni(rng))), dn = std::pow(10.0, -4 + 2 * std::abs(uni(rng)));
+        double dd = trial % 2 ? std::pow(10.0, -4 + 2 * std::abs(uni(rng))) : 0.0; // a shared sample's view
         exact::Ray ray{point - 3 * view, view};
         exact::Hit hit{3, point, &prim, 0};
         ShadingUncertainty u;
         u.pointError = dp;
         u.normalError = dn;
+        u.directionError = dd;
         Rgb nominal = tracer.respond(hit, ray, 1, 1, {}, clear, counters, scratch, &n, &u).local;
         Rgb bound = u.bound;
         if (!u.ok) continue;
@@ -180,8 +182,11 @@ TEST_CASE("shading bound: the lighting of every point and normal within reach li
             Vec3 p2 = point + dp * std::abs(uni(rng)) * randomUnit();
             Vec3 n2 = (n + dn * 0.5 * std::abs(uni(rng)) * randomUnit()).normalized();
             if ((n2 - n).norm() > dn) continue;
+            Vec3 view2 = (view + dd * 0.5 * std::abs(uni(rng)) * randomUnit()).normalized();
+            if ((view2 - view).norm() > dd || view2.dot(n2) >= 0) continue;
             exact::Hit h2{3, p2, &prim, 0};
-            Rgb other = tracer.respond(h2, ray, 1, 1, {}, clear, counters, scratch, &n2).local;
+            exact::Ray ray2{p2 - 3 * view2, view2};
+            Rgb other = tracer.respond(h2, ray2, 1, 1, {}, clear, counters, scratch, &n2).local;
             for (int c = 0; c < 3; ++c) {
                 CAPTURE(trial, dp, dn, c, nominal[c], other[c], bound[c]);
                 REQUIRE(std::abs(other[c] - nominal[c]) <= bound[c] * (1 + 1e-9) + 1e-12);

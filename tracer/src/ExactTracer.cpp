@@ -280,8 +280,8 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
                 highlight += (finish.phongSize < 60 || c > 0.0008) ? finish.phong * v : 0.0;
             }
             if (u) {
-                // R moves by <= 4 dn (twice (d.n) n), L by dL; the cut-off may switch within reach.
-                double delta = 4.0 * u->normalError + dL;
+                // R = d - 2 (d.n) n moves by <= 3 dd + 4 dn, L by dL; the cut-off may switch within reach.
+                double delta = 4.0 * u->normalError + 3.0 * u->directionError + dL;
                 double var = c > 0.0 ? pencils::powerVariation(c, v, finish.phongSize, delta)
                                      : (c + delta > 0.0 ? std::pow(c + delta, finish.phongSize) : 0.0);
                 if (finish.phongSize >= 60 && std::abs(c - 0.0008) <= delta) var = std::max(var, v) + std::pow(0.0008 + delta, finish.phongSize);
@@ -291,7 +291,8 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
         if (finish.specular > 0.0) {
             Vec3 h = 0.5 * (-eye.direction + toLight);
             double hl = h.norm();
-            if (u && hl - 0.5 * dL < 1e-6) {
+            const double dH = u ? dL + u->directionError : 0.0; // H = (L - d) / 2 moves by <= dH / 2
+            if (u && hl - 0.5 * dH < 1e-6) {
                 u->ok = false;
                 return Rgb::Zero();
             }
@@ -300,7 +301,7 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
                 double v = c > 0.0 ? std::pow(c, s) : 0.0;
                 highlight += c > 0.0 ? finish.specular * v : 0.0;
                 if (u) {
-                    double delta = u->normalError + dL / (hl - 0.5 * dL);
+                    double delta = u->normalError + dH / (hl - 0.5 * dH);
                     double var = c > 0.0 ? pencils::powerVariation(c, v, s, delta) : (c + delta > 0.0 ? std::pow(c + delta, s) : 0.0);
                     dHighlight += finish.specular * var;
                 }

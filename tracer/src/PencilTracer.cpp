@@ -100,6 +100,20 @@ bool sendsNoRays(const Primitive& p) {
     return (f.reflectionMax == 0.0).all() && (f.reflectionMin == 0.0).all() && !p.texture->pigment.hasTransparency();
 }
 
+// |x^(1/E) - y^(1/E)| for y within e of x, channel by channel.
+Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
+    if (exponent == 1.0) return e;
+    Rgb out;
+    for (int k = 0; k < 3; ++k) {
+        double p = 1.0 / exponent, v = std::max(x[k], 0.0);
+        double at = std::pow(v, p);
+        out[k] = std::max(std::pow(v + e[k], p) - at, at - std::pow(std::max(v - e[k], 0.0), p));
+    }
+    return out;
+}
+
+} // namespace
+
 // Whether a checker pigment is the same for every point of a surface within a radius of a
 // point. On a plane those points stay in the plane, so a pigment coordinate varies only along
 // the row of the pigment's inverse map projected onto the plane; the rows' lengths are worked
@@ -134,20 +148,6 @@ private:
     const Pigment& pigment_;
     double row_[3] = {0, 0, 0}, fullRow_[3] = {0, 0, 0};
 };
-
-// |x^(1/E) - y^(1/E)| for y within e of x, channel by channel.
-Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
-    if (exponent == 1.0) return e;
-    Rgb out;
-    for (int k = 0; k < 3; ++k) {
-        double p = 1.0 / exponent, v = std::max(x[k], 0.0);
-        double at = std::pow(v, p);
-        out[k] = std::max(std::pow(v + e[k], p) - at, at - std::pow(std::max(v - e[k], 0.0), p));
-    }
-    return out;
-}
-
-} // namespace
 
 PencilTracer::PencilTracer(const Scene& scene, const exact::SceneGeometry& geometry, const exact::ExactTracer& tracer,
                            const ErrorBudget& budget, bool paraxial)
@@ -264,6 +264,56 @@ void PencilTracer::split(std::vector<PencilRay>& rays, int level, const Interior
     trace(second, level, interiors, continued, from, camera, colour, error, ctx);
 }
 
+void PencilTracer::shadeSubPencils(std::vector<PencilRay>& rays, int level,
+                                   const InteriorStack& interiors, const exact::ShadowHints& hints,
+                                   const CheckerGuard& checker, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    // A sub-pencil whose rays all came from the matrices is shaded once, at its axial ray's
+    // exact hit, if the shading bound for every point, normal and viewing direction of its rays
+    // (their distance from the axial ones plus their own bounds) is within the tolerance: the
+    // colour is then shared (a piecewise-constant interpolation with a bound that covers it).
+    PencilFrame& f = ctx.frame();
+    for (const PencilFrame::SubPencil& sp : f.subPencils) {
+        if (sp.last - sp.first < 4) continue;
+        const std::size_t a = sp.axial;
+        const Vec3 axialNormal = exact::facingNormal(f.hits[a], rays[a].ray);
+        double dp = 0, dn = 0, dd = 0;
+        bool all = f.state[a] == 1;
+        for (std::size_t j = sp.first; j < sp.last && all; ++j) {
+            std::size_t i = f.order[j];
+            if (i == a) continue;
+            if (f.state[i] != 2) {
+                all = false;
+                break;
+            }
+            const ParaxialPrediction& p = f.predicted[i];
+            dp = std::max(dp, (p.point - f.hits[a].point).norm() + p.pointError);
+            dn = std::max(dn, (p.normal - axialNormal).norm() + p.normalError);
+            dd = std::max(dd, (rays[i].ray.direction - rays[a].ray.direction).norm());
+        }
+        if (!all || !checker.constantNear(f.hits[a].point, dp)) continue;
+        ShadingUncertainty u;
+        u.pointError = dp * (1 + 1e-12);
+        u.normalError = dn * (1 + 1e-12);
+        u.directionError = dd * (1 + 1e-12);
+        const PencilRay& ar = rays[a];
+        Rgb local = tracer_.respond(f.hits[a], ar.ray, ar.weight, level, interiors, hints, ctx.rays, ctx.scratch,
+                                    &axialNormal, &u)
+                        .local;
+        if (!u.ok) continue;
+        bool within = true;
+        for (std::size_t j = sp.first; j < sp.last && within; ++j)
+            within = budget_.within(Rgb(rays[f.order[j]].path * local), Rgb(rays[f.order[j]].path * u.bound));
+        if (!within) continue;
+        for (std::size_t j = sp.first; j < sp.last; ++j) {
+            std::size_t i = f.order[j];
+            colour[rays[i].slot] = local;
+            error[rays[i].slot] = i == a ? Rgb(Rgb::Zero()) : u.bound;
+            f.state[i] = 3;
+        }
+        ctx.stats.paraxialHits += sp.last - sp.first - 1;
+    }
+}
+
 bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,
                            const InteriorStack& interiors, bool continued, const Primitive* from, bool camera,
                            Rgb* colour, Rgb* error, PencilContext& ctx) const {
@@ -322,6 +372,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         ++ctx.stats.surfaceHits;
         state[i] = geometry_.nearestAmong(only, rays[i].ray, exact::kBoundHuge, false, hits[i], ctx.scratch, ctx.rays) ? 1 : 0;
     };
+    f.subPencils.clear();
     if (paraxial) {
         std::vector<std::size_t>& order = f.order;
         order.resize(n);
@@ -350,6 +401,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
             if (ok) {
                 ++ctx.stats.transferMatrices;
                 ++ctx.stats.surfaceMatrices;
+                f.subPencils.push_back({first, last, axial});
             }
             for (std::size_t j = first; j < last; ++j) {
                 std::size_t i = order[j];
@@ -456,7 +508,8 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         if (occludersComplete) hints.occluders = &occluders;
     }
 
-    // Local shading; predicted hits must keep every approximation within the tolerance.
+    // Local shading: sub-pencils that can share one shading within the tolerance, the rest
+    // exactly.
     static const Pigment kNone;
     const CheckerGuard checker(surface.texture ? surface.texture->pigment : kNone,
                                surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr);
@@ -465,29 +518,13 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     std::vector<int>& responseOf = f.responseOf;
     responses.clear();
     responseOf.assign(n, -1);
+    if (allClear) shadeSubPencils(rays, levelHere, interiors, hints, checker, colour, error, ctx);
     for (std::size_t i = 0; i < n; ++i) {
         const PencilRay& r = rays[i];
+        if (state[i] == 3) continue; // coloured with its sub-pencil
         if (state[i] == 2) {
-            const ParaxialPrediction& p = predicted[i];
-            Rgb bound = Rgb::Zero(), local = Rgb::Zero();
-            bool ok = allClear && checker.constantNear(p.point, p.pointError);
-            if (ok) {
-                ShadingUncertainty u;
-                u.pointError = p.pointError;
-                u.normalError = p.normalError;
-                local = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch,
-                                        &p.normal, &u)
-                            .local;
-                bound = u.bound;
-                ok = u.ok && budget_.within(Rgb(r.path * local), Rgb(r.path * bound));
-            }
-            if (ok) {
-                colour[r.slot] = local;
-                error[r.slot] = bound;
-                ++ctx.stats.paraxialHits;
-                state[i] = 3; // done
-                continue;
-            }
+            // Predicted, but its sub-pencil could not share one shading: shading it alone at
+            // the predicted hit would cost more than its exact hit on the one surface.
             ++ctx.stats.paraxialFallbacks;
             exactHit(i);
             if (!state[i]) { // cannot happen for a proven prediction; stay exact if it does

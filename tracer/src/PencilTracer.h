@@ -54,6 +54,10 @@ struct PencilFrame {
     std::vector<char> state;
     std::vector<double> precision;
     std::vector<std::size_t> order;
+    struct SubPencil {
+        std::size_t first, last, axial; // a range of `order`, and its axial ray
+    };
+    std::vector<SubPencil> subPencils;
     std::vector<exact::SurfaceResponse> responses;
     std::vector<int> responseOf;
     std::vector<Group> groups;
@@ -76,6 +80,8 @@ struct PencilContext {
     int imageWidth = 0;
     std::uint32_t nextPencilId = 1;
 };
+
+class CheckerGuard;
 
 class PencilTracer {
 public:
@@ -101,6 +107,9 @@ private:
     void split(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
                const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     void markPencil(const std::vector<PencilRay>& rays, bool camera, PencilContext& ctx) const;
+    void shadeSubPencils(std::vector<PencilRay>& rays, int level,
+                         const InteriorStack& interiors, const exact::ShadowHints& hints, const CheckerGuard& checker,
+                         Rgb* colour, Rgb* error, PencilContext& ctx) const;
     // No object but `surface` (and `from`, if the rays leave it for good) can meet a ray of the
     // cone before depth `length`.
     bool outOfReach(const RayCone& cone, double length, const Primitive& surface, const Primitive* from,

@@ -14,6 +14,7 @@ namespace pencil::pencils {
 
 struct ShadingUncertainty {
     double pointError = 0, normalError = 0; // input: |dp|, |dn| bounds
+    double directionError = 0;              // input: |dd|, the viewing direction's (a shared sample)
     Rgb bound = Rgb::Zero();                // output: |lighting(exact) - lighting(given)| per channel
     bool ok = true;                         // false: no useful bound (the caller traces exactly)
 };

@@ -28,8 +28,9 @@ struct PencilStats {
     std::uint64_t splits = 0;           // sets split because it could not be
     std::uint64_t exactRays = 0;        // rays traced exactly (searching the scene) from small sets
     std::uint64_t surfaceHits = 0;      // rays intersected with their one proven surface
-    std::uint64_t paraxialHits = 0;     // hits and normals from the system matrices
-    std::uint64_t paraxialFallbacks = 0;// predicted, but the bound was over the tolerance: exact on the surface
+    std::uint64_t paraxialHits = 0;     // hits and normals from the system matrices, coloured with their
+                                        // sub-pencil's one shading
+    std::uint64_t paraxialFallbacks = 0;// predicted, but the shared bound was over the tolerance: exact on the surface
     std::uint64_t backgroundRays = 0;   // rays of sets that provably meet nothing
     std::uint64_t shadowVolumesClear = 0, shadowVolumesBlocked = 0;
     std::uint64_t lightsCulled = 0;     // (set, light) pairs outside a spotlight's cone: not evaluated
