@@ -25,18 +25,22 @@ bool convexSimple(const Primitive& p) {
            (p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Ellipsoid || p.kind == PrimitiveKind::Plane);
 }
 
+// (q - centre) . d in the sphere's own space: positive where a ray at q along d points away
+// from the centre of a sphere or ellipsoid.
+double outward(const Primitive& p, Vec3 q, Vec3 d) {
+    if (p.kind == PrimitiveKind::Ellipsoid) {
+        q = p.transform.inverse.block<3, 3>(0, 0) * q + p.transform.inverse.block<3, 1>(0, 3);
+        d = p.transform.inverse.block<3, 3>(0, 0) * d;
+    }
+    return (q - p.centre).dot(d);
+}
+
 // Rays leaving a convex surface outward cannot meet it again (beyond the depth tolerances).
 bool departs(const Primitive& p, const std::vector<PencilRay>& rays) {
     if (!convexSimple(p)) return false;
     if (p.kind == PrimitiveKind::Plane) return true;
-    for (const PencilRay& r : rays) {
-        Vec3 o = r.ray.origin, d = r.ray.direction;
-        if (p.kind == PrimitiveKind::Ellipsoid) {
-            o = p.transform.inverse.block<3, 3>(0, 0) * o + p.transform.inverse.block<3, 1>(0, 3);
-            d = p.transform.inverse.block<3, 3>(0, 0) * d;
-        }
-        if ((o - p.centre).dot(d) <= 0.0) return false;
-    }
+    for (const PencilRay& r : rays)
+        if (outward(p, r.ray.origin, r.ray.direction) <= 0.0) return false;
     return true;
 }
 
@@ -47,15 +51,8 @@ bool seenFromOutside(const Primitive& p, const std::vector<PencilRay>& rays, con
                      const std::vector<char>& state) {
     if (!convexSimple(p)) return false;
     if (p.kind == PrimitiveKind::Plane) return true;
-    for (std::size_t i = 0; i < rays.size(); ++i) {
-        if (!state[i]) continue;
-        Vec3 q = hits[i].point, d = rays[i].ray.direction;
-        if (p.kind == PrimitiveKind::Ellipsoid) {
-            q = p.transform.inverse.block<3, 3>(0, 0) * q + p.transform.inverse.block<3, 1>(0, 3);
-            d = p.transform.inverse.block<3, 3>(0, 0) * d;
-        }
-        if ((q - p.centre).dot(d) >= 0.0) return false;
-    }
+    for (std::size_t i = 0; i < rays.size(); ++i)
+        if (state[i] && outward(p, hits[i].point, rays[i].ray.direction) >= 0.0) return false;
     return true;
 }
 
