@@ -129,11 +129,7 @@ Rgb ExactTracer::shade(const Hit& hit, const Ray& ray, double weight, int level,
 
 Rgb ExactTracer::combine(const SurfaceResponse& r, const Rgb* colours) {
     Rgb result = r.local;
-    for (int i = 0; i < r.count; ++i) {
-        const SecondaryRay& s = r.rays[i];
-        // exponent E raises the reflected colour to 1/E (POV-Ray stores the reciprocal).
-        result += s.exponent != 1.0 ? Rgb(s.coefficient * colours[i].pow(1.0 / s.exponent)) : Rgb(s.coefficient * colours[i]);
-    }
+    for (int i = 0; i < r.count; ++i) result += term(r.rays[i].coefficient, r.rays[i].exponent, colours[i]);
     return result;
 }
 

@@ -85,6 +85,11 @@ public:
                             const Vec3* normal = nullptr, pencils::ShadingUncertainty* uncertainty = nullptr) const;
     // local + sum of coefficient * colour^(1/exponent) over the secondary rays' colours.
     static Rgb combine(const SurfaceResponse& response, const Rgb* colours);
+    // One secondary ray's term: coefficient * colour^(1/exponent).
+    static Rgb term(const Rgb& coefficient, double exponent, const Rgb& colour) {
+        // exponent E raises the reflected colour to 1/E (POV-Ray stores the reciprocal).
+        return exponent != 1.0 ? Rgb(coefficient * colour.pow(1.0 / exponent)) : Rgb(coefficient * colour);
+    }
 
     const Rgb& background() const { return background_; }
     double effectiveVersion() const { return effectiveVersion_; }

@@ -510,11 +510,12 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     static const Pigment kNone;
     const CheckerGuard checker(surface.texture ? surface.texture->pigment : kNone,
                                surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr);
-    // Responses of the rays hit exactly (only those can send rays on), by ray.
-    std::vector<exact::SurfaceResponse>& responses = f.responses;
-    std::vector<int>& responseOf = f.responseOf;
-    responses.clear();
-    responseOf.assign(n, -1);
+    // Rays hit exactly whose surface sends rays on wait, in compact form, for those rays' colours.
+    using Group = PencilFrame::Group;
+    using Pending = PencilFrame::Pending;
+    std::vector<Pending>& pending = f.pending;
+    pending.clear();
+    f.groupCount = 0;
     if (allClear) shadeSubPencils(rays, levelHere, interiors, hints, checker, colour, error, ctx);
     for (std::size_t i = 0; i < n; ++i) {
         const PencilRay& r = rays[i];
@@ -530,26 +531,21 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
                 continue;
             }
         }
-        exact::SurfaceResponse resp =
+        const exact::SurfaceResponse resp =
             tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch);
         if (resp.count == 0) {
             colour[r.slot] = resp.local;
             error[r.slot] = Rgb::Zero();
             continue;
         }
-        responseOf[i] = static_cast<int>(responses.size());
-        responses.push_back(resp);
-    }
-
-    // The rays the surface sends on, in sets of one kind and one interior stack.
-    using Group = PencilFrame::Group;
-    f.groupCount = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (responseOf[i] < 0) continue;
-        const exact::SurfaceResponse& resp = responses[responseOf[i]];
-        for (int s = 0; s < resp.count; ++s) {
-            const SecondaryRay& sr = resp.rays[s];
-            const Interior* key = hits[i].primitive->interior;
+        // The rays the surface sends on go to sets of one kind and one interior stack.
+        Pending p;
+        p.slot = r.slot;
+        p.local = resp.local;
+        p.count = resp.count;
+        const Interior* key = hits[i].primitive->interior;
+        for (int k = 0; k < resp.count; ++k) {
+            const SecondaryRay& sr = resp.rays[k];
             auto end = f.groups.begin() + static_cast<long>(f.groupCount);
             auto g = std::find_if(f.groups.begin(), end, [&](const Group& x) { return x.kind == sr.kind && x.interior == key; });
             if (g == end) {
@@ -557,39 +553,35 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
                 g = f.groups.begin() + static_cast<long>(f.groupCount++);
                 g->kind = sr.kind;
                 g->interior = key;
+                g->interiors = sr.interiors;
+                g->level = sr.level;
+                g->continued = sr.continued;
                 g->rays.clear();
-                g->owners.clear();
             }
-            g->rays.push_back(PencilRay{sr.ray, sr.weight, static_cast<int>(g->rays.size()), rays[i].px, rays[i].py,
-                                        rays[i].path * sr.coefficient});
-            g->owners.emplace_back(i, s);
+            p.group[k] = static_cast<int>(g - f.groups.begin());
+            p.index[k] = static_cast<int>(g->rays.size());
+            p.coefficient[k] = sr.coefficient;
+            p.exponent[k] = sr.exponent;
+            g->rays.push_back(PencilRay{sr.ray, sr.weight, p.index[k], r.px, r.py, r.path * sr.coefficient});
         }
+        pending.push_back(p);
     }
-    f.childColour.resize(responses.size());
-    f.childError.resize(responses.size());
     for (std::size_t gi = 0; gi < f.groupCount; ++gi) {
         Group& g = f.groups[gi];
         g.colour.resize(g.rays.size());
         g.error.resize(g.rays.size());
-        const SecondaryRay& first = responses[responseOf[g.owners[0].first]].rays[g.owners[0].second];
-        trace(g.rays, first.level, first.interiors, first.continued, &surface, false, g.colour.data(), g.error.data(), ctx);
-        for (std::size_t j = 0; j < g.owners.size(); ++j) {
-            int at = responseOf[g.owners[j].first];
-            f.childColour[at][g.owners[j].second] = g.colour[j];
-            f.childError[at][g.owners[j].second] = g.error[j];
-        }
+        trace(g.rays, g.level, g.interiors, g.continued, &surface, false, g.colour.data(), g.error.data(), ctx);
     }
-    auto& childColour = f.childColour;
-    auto& childError = f.childError;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (responseOf[i] < 0) continue;
-        int at = responseOf[i];
-        const exact::SurfaceResponse& resp = responses[at];
-        colour[rays[i].slot] = exact::ExactTracer::combine(resp, childColour[at].data());
-        Rgb e = Rgb::Zero();
-        for (int s = 0; s < resp.count; ++s)
-            e += resp.rays[s].coefficient.abs() * exponentError(childColour[at][s], childError[at][s], resp.rays[s].exponent);
-        error[rays[i].slot] = e;
+    for (const Pending& p : pending) {
+        Rgb c = p.local, e = Rgb::Zero();
+        for (int k = 0; k < p.count; ++k) {
+            const Group& g = f.groups[p.group[k]];
+            const Rgb& child = g.colour[p.index[k]];
+            c += exact::ExactTracer::term(p.coefficient[k], p.exponent[k], child);
+            e += p.coefficient[k].abs() * exponentError(child, g.error[p.index[k]], p.exponent[k]);
+        }
+        colour[p.slot] = c;
+        error[p.slot] = e;
     }
     return true;
 }

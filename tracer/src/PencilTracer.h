@@ -39,12 +39,21 @@ struct PencilRay {
 // (a set's arrays are live while its split halves and secondary rays are traced one level
 // deeper).
 struct PencilFrame {
-    struct Group {
+    struct Group { // secondary rays of one kind and interior stack, traced as one set
         exact::SecondaryRay::Kind kind;
         const Interior* interior;
+        InteriorStack interiors;
+        int level = 0;
+        bool continued = false;
         std::vector<PencilRay> rays;
-        std::vector<std::pair<std::size_t, int>> owners; // (ray of the set, its secondary index)
         std::vector<Rgb> colour, error;
+    };
+    struct Pending { // a ray waiting for its secondary rays' colours
+        int slot = 0, count = 0;
+        Rgb local = Rgb::Zero();
+        std::array<Rgb, 2> coefficient;
+        std::array<double, 2> exponent{};
+        std::array<int, 2> group{}, index{};
     };
     std::vector<PencilRay> live, first, second;
     std::vector<Ray> plain;
@@ -58,11 +67,9 @@ struct PencilFrame {
         std::size_t first, last, axial; // a range of `order`, and its axial ray
     };
     std::vector<SubPencil> subPencils;
-    std::vector<exact::SurfaceResponse> responses;
-    std::vector<int> responseOf;
+    std::vector<Pending> pending;
     std::vector<Group> groups;
     std::size_t groupCount = 0;
-    std::vector<std::array<Rgb, 2>> childColour, childError;
 };
 
 // Per-thread counters and scratch space.
