@@ -261,53 +261,92 @@ void PencilTracer::split(std::vector<PencilRay>& rays, int level, const Interior
     trace(second, level, interiors, continued, from, camera, colour, error, ctx);
 }
 
+double PencilTracer::shareShading(const std::vector<std::size_t>& members, std::size_t sample, std::vector<PencilRay>& rays,
+                                  int level, const InteriorStack& interiors, const exact::ShadowHints& hints,
+                                  const CheckerGuard& checker, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    // The sample's nominal hit and normal (exact for the axial ray, else from the matrices); each
+    // member's true hit lies within its distance from it plus its own bound.
+    PencilFrame& f = ctx.frame();
+    const bool exactSample = f.state[sample] == 1;
+    const Vec3 point = exactSample ? f.hits[sample].point : f.predicted[sample].point;
+    const Vec3 normal = exactSample ? exact::facingNormal(f.hits[sample], rays[sample].ray) : f.predicted[sample].normal;
+    double dp = 0, dn = 0, dd = 0;
+    std::uint64_t fromMatrices = 0;
+    for (std::size_t i : members) {
+        fromMatrices += f.state[i] == 2;
+        if (f.state[i] == 1) { // the axial ray, hit exactly
+            dp = std::max(dp, (f.hits[i].point - point).norm());
+            dn = std::max(dn, (exact::facingNormal(f.hits[i], rays[i].ray) - normal).norm());
+        } else if (f.state[i] == 2) {
+            const ParaxialPrediction& p = f.predicted[i];
+            dp = std::max(dp, (p.point - point).norm() + p.pointError);
+            dn = std::max(dn, (p.normal - normal).norm() + p.normalError);
+        } else {
+            return INFINITY;
+        }
+        dd = std::max(dd, (rays[i].ray.direction - rays[sample].ray.direction).norm());
+    }
+    if (!checker.constantNear(point, dp)) return INFINITY;
+    ShadingUncertainty u;
+    u.pointError = dp * (1 + 1e-12);
+    u.normalError = dn * (1 + 1e-12);
+    u.directionError = dd * (1 + 1e-12);
+    const PencilRay& sr = rays[sample];
+    exact::Hit at = f.hits[sample];
+    at.point = point;
+    Rgb local = tracer_.respond(at, sr.ray, sr.weight, level, interiors, hints, ctx.rays, ctx.scratch, &normal, &u).local;
+    if (!u.ok) return INFINITY;
+    double worst = 0;
+    for (std::size_t i : members) {
+        const Rgb& path = rays[i].path;
+        for (int k = 0; k < 3; ++k)
+            if (u.bound[k] > 0) worst = std::max(worst, budget_.steps(path[k] * local[k], path[k] * u.bound[k]));
+    }
+    if (worst > budget_.tolerance()) return worst;
+    for (std::size_t i : members) {
+        colour[rays[i].slot] = local;
+        error[rays[i].slot] = f.state[i] == 1 && i == sample ? Rgb(Rgb::Zero()) : u.bound;
+        f.state[i] = 3;
+    }
+    ctx.stats.paraxialHits += fromMatrices;
+    return worst;
+}
+
 void PencilTracer::shadeSubPencils(std::vector<PencilRay>& rays, int level,
                                    const InteriorStack& interiors, const exact::ShadowHints& hints,
                                    const CheckerGuard& checker, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     // A sub-pencil whose rays all came from the matrices is shaded once, at its axial ray's
     // exact hit, if the shading bound for every point, normal and viewing direction of its rays
-    // (their distance from the axial ones plus their own bounds) is within the tolerance: the
+    // (their distance from the axial one plus their own bounds) is within the tolerance: the
     // colour is then shared (a piecewise-constant interpolation with a bound that covers it).
+    // Where the bound is over the tolerance but not far (it grows with the distance), each 2x2
+    // quarter tries with its own sample.
     PencilFrame& f = ctx.frame();
+    std::vector<std::size_t>& members = f.members;
     for (const PencilFrame::SubPencil& sp : f.subPencils) {
         if (sp.last - sp.first < 4) continue;
-        const std::size_t a = sp.axial;
-        const Vec3 axialNormal = exact::facingNormal(f.hits[a], rays[a].ray);
-        double dp = 0, dn = 0, dd = 0;
-        bool all = f.state[a] == 1;
-        for (std::size_t j = sp.first; j < sp.last && all; ++j) {
-            std::size_t i = f.order[j];
-            if (i == a) continue;
-            if (f.state[i] != 2) {
-                all = false;
-                break;
+        members.assign(f.order.begin() + static_cast<long>(sp.first), f.order.begin() + static_cast<long>(sp.last));
+        double worst = shareShading(members, sp.axial, rays, level, interiors, hints, checker, colour, error, ctx);
+        if (worst <= budget_.tolerance() || worst > 2.0 * budget_.tolerance()) continue;
+        for (int quarter = 0; quarter < 4; ++quarter) {
+            members.clear();
+            Vec3 mean = Vec3::Zero();
+            for (std::size_t j = sp.first; j < sp.last; ++j) {
+                std::size_t i = f.order[j];
+                if (((rays[i].px >> 1 & 1) | (rays[i].py >> 1 & 1) << 1) != quarter) continue;
+                members.push_back(i);
+                mean += rays[i].ray.direction;
             }
-            const ParaxialPrediction& p = f.predicted[i];
-            dp = std::max(dp, (p.point - f.hits[a].point).norm() + p.pointError);
-            dn = std::max(dn, (p.normal - axialNormal).norm() + p.normalError);
-            dd = std::max(dd, (rays[i].ray.direction - rays[a].ray.direction).norm());
+            if (members.size() < 2) continue;
+            std::size_t sample = members[0];
+            double best = -INFINITY;
+            for (std::size_t i : members)
+                if (rays[i].ray.direction.dot(mean) > best) {
+                    best = rays[i].ray.direction.dot(mean);
+                    sample = i;
+                }
+            shareShading(members, sample, rays, level, interiors, hints, checker, colour, error, ctx);
         }
-        if (!all || !checker.constantNear(f.hits[a].point, dp)) continue;
-        ShadingUncertainty u;
-        u.pointError = dp * (1 + 1e-12);
-        u.normalError = dn * (1 + 1e-12);
-        u.directionError = dd * (1 + 1e-12);
-        const PencilRay& ar = rays[a];
-        Rgb local = tracer_.respond(f.hits[a], ar.ray, ar.weight, level, interiors, hints, ctx.rays, ctx.scratch,
-                                    &axialNormal, &u)
-                        .local;
-        if (!u.ok) continue;
-        bool within = true;
-        for (std::size_t j = sp.first; j < sp.last && within; ++j)
-            within = budget_.within(Rgb(rays[f.order[j]].path * local), Rgb(rays[f.order[j]].path * u.bound));
-        if (!within) continue;
-        for (std::size_t j = sp.first; j < sp.last; ++j) {
-            std::size_t i = f.order[j];
-            colour[rays[i].slot] = local;
-            error[rays[i].slot] = i == a ? Rgb(Rgb::Zero()) : u.bound;
-            f.state[i] = 3;
-        }
-        ctx.stats.paraxialHits += sp.last - sp.first - 1;
     }
 }
 

@@ -67,6 +67,7 @@ struct PencilFrame {
         std::size_t first, last, axial; // a range of `order`, and its axial ray
     };
     std::vector<SubPencil> subPencils;
+    std::vector<std::size_t> members;
     std::vector<Pending> pending;
     std::vector<Group> groups;
     std::size_t groupCount = 0;
@@ -114,6 +115,11 @@ private:
     void split(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
                const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     void markPencil(const std::vector<PencilRay>& rays, bool camera, PencilContext& ctx) const;
+    // Shades `members` once at `sample` if the bound holds for all; returns the worst bound in
+    // 8-bit steps (infinite where no bound could be given).
+    double shareShading(const std::vector<std::size_t>& members, std::size_t sample, std::vector<PencilRay>& rays,
+                        int level, const InteriorStack& interiors, const exact::ShadowHints& hints,
+                        const CheckerGuard& checker, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     void shadeSubPencils(std::vector<PencilRay>& rays, int level,
                          const InteriorStack& interiors, const exact::ShadowHints& hints, const CheckerGuard& checker,
                          Rgb* colour, Rgb* error, PencilContext& ctx) const;
