@@ -7,8 +7,9 @@
 
 --scaling measures instead how the median wall time of POV-Ray, exact and pencil mode grows with
 the image size (320x240 to 3840x2880 on one scene) and with the object count (100 to 100,000
-spheres on a floor, generated, at 640x480), and fits the exponent of each power law (DIR/scaling.md
-and DIR/scaling.csv).
+spheres on a floor, generated, at 640x480), and fits the exponent of each power law; and times a
+matte scene with and without glass materials and objects declared but never placed (a renderer
+should not pay for them) (DIR/scaling.md and DIR/scaling.csv).
 
 For each scene (default: scenes/bench/*.pov) and size, POV-Ray, pencil's exact mode and pencil
 mode at each tolerance run interleaved, R times each, with the same number of threads, each
@@ -163,7 +164,8 @@ def main():
     ap.add_argument("--threads", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--scaling", action="store_true",
-                    help="instead: time against image size (to 3840x2880) and object count (to 100,000 spheres)")
+                    help="instead: time against image size (to 3840x2880) and object count (to 100,000 spheres), "
+                         "and a matte scene with and without unused glass declarations")
     args = ap.parse_args()
     pencil = os.path.abspath(os.environ.get("PENCIL", os.path.join(ROOT, "build", "app", "pencil")))
     if not os.access(pencil, os.X_OK):
@@ -213,6 +215,13 @@ plane {{ y, 0 pigment {{ checker color rgb 0.9, color rgb 0.5 scale {s} }} }}
              pigment {{ color rgb <rand(R), rand(R), rand(R)> }} finish {{ phong 0.4 }} }}
   #end
 #end
+"""
+
+
+GLASS = """#declare Lens = material { texture { pigment { color rgbf <1, 1, 1, 0.95> } finish { F_Glass4 } }
+                            interior { ior 1.5 } }
+#declare Unused = sphere { 0, 1 material { Lens } }
+#declare Cluster = union { #for (I, 0, 99) object { Unused translate <I, 0, 0> } #end }
 """
 
 
@@ -269,6 +278,16 @@ def scaling(args, pencil, povray):
             with open(path, "w") as f:
                 f.write(SPHERES.format(n=k * k, k=k, s=1.0, h=0.35 * k, d=0.7 * k))
             time_all(path, "640", "480", "objects", k * k)
+        # Skip what a scene does not need: the matte scene with glass declared (never placed)
+        # against the same scene without it.
+        k = 30
+        matte = SPHERES.format(n=k * k, k=k, s=1.0, h=0.35 * k, d=0.7 * k)
+        glassy = matte.replace("#version 3.7;\n", '#version 3.7;\n#include "glass.inc"\n' + GLASS, 1)
+        for label, text in (("without", matte), ("with", glassy)):
+            path = os.path.join(tmp, f"matte-{label}-glass.pov")
+            with open(path, "w") as f:
+                f.write(text)
+            time_all(path, "1280", "960", "glass declared", label)
     lines = ["| measure | renderer | points | exponent (time ~ x^a) |", "|---|---|---|---|"]
     for what in ("pixels", "objects"):
         for renderer in ("povray", "exact", "pencil"):
@@ -277,6 +296,12 @@ def scaling(args, pencil, povray):
                 a = slope([p[0] for p in pts], [p[1] for p in pts])
                 pts_text = ", ".join(f"{v}: {t:.3f} s" for v, t in pts)
                 lines.append(f"| {what} | {renderer} | {pts_text} | {a:.2f} |")
+    lines += ["", "| matte scene, 900 spheres, 1280x960 | renderer | without glass declared | with glass declared |",
+              "|---|---|---|---|"]
+    for renderer in ("povray", "exact", "pencil"):
+        t = {r["value"]: r["seconds"] for r in rows if r["what"] == "glass declared" and r["renderer"] == renderer}
+        if len(t) == 2:
+            lines.append(f"| | {renderer} | {t['without']:.3f} s | {t['with']:.3f} s |")
     with open(os.path.join(args.out, "scaling.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(args.out, "scaling.csv"), "w", newline="") as f:
