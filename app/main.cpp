@@ -19,10 +19,12 @@ const char* kUsage =
     "commands:\n"
     "  parse SCENE [--json] [-I DIR] [-D NAME=VALUE] [--skip-unsupported] [--max-iterations N]\n"
     "        read a POV-Ray 3.7 scene; print a summary, or the scene as JSON\n"
-    "  render SCENE -o OUT.png|OUT.exr [-W W] [-H H] [--mode exact] [--threads N] [--bits 16] [--linear]\n"
-    "         [-I DIR] [-D NAME=VALUE] [--stats] [--stats-json FILE] [--quiet]\n"
-    "        render SCENE the way POV-Ray 3.7 does (one ray per pixel); +KFI/+KFF/+KI/+KF animate,\n"
-    "        --region X0,Y0,X1,Y1 or +SC/+SR/+EC/+ER render a part\n"
+    "  render SCENE -o OUT.png|OUT.exr [-W W] [-H H] [--mode pencil|exact] [--tolerance T]\n"
+    "         [--error-map FILE.png] [--threads N] [--bits 16] [--linear] [-I DIR] [-D NAME=VALUE]\n"
+    "         [--stats] [--stats-json FILE] [--quiet]\n"
+    "        render SCENE as POV-Ray 3.7 does: by pencils with a predicted error per pixel of at most T\n"
+    "        8-bit steps (default 0.5; EXR stores it as error.R/G/B), or one exact ray per pixel;\n"
+    "        +KFI/+KFF/+KI/+KF animate, --region X0,Y0,X1,Y1 or +SC/+SR/+EC/+ER render a part\n"
     "  assemble OUT PART...\n"
     "        add up parts rendered with --region into the whole image\n"
     "  reference SCENE -o REF.png [-W W] [-H H] [--bits 8|16] [--linear] [-I DIR] [-D NAME=VALUE]\n"
@@ -39,6 +41,12 @@ int main(int argc, char** argv) {
     }
     std::string command = args[0];
     args.erase(args.begin());
+    // `pencil COMMAND --help` shows the same summary.
+    for (const std::string& a : args)
+        if (a == "--help" || a == "-h") {
+            std::cout << kUsage;
+            return 0;
+        }
     try {
         if (command == "parse") return pencil::app::parseCommand(args);
         if (command == "reference") return pencil::app::referenceCommand(args);
