@@ -44,6 +44,10 @@ add_test(NAME "cli: pencil parse on the default scene"
          COMMAND $<TARGET_FILE:pencil> parse ${PROJECT_SOURCE_DIR}/scenes/default.pov --json)
 set_tests_properties("cli: pencil parse on the default scene" PROPERTIES LABELS cli)
 
+add_test(NAME "cli: pencil render's pencil-mode options, and bad values refused"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_render_cli.py --pencil $<TARGET_FILE:pencil>)
+set_tests_properties("cli: pencil render's pencil-mode options, and bad values refused" PROPERTIES LABELS cli)
+
 add_test(NAME "reference: pencil reference runs POV-Ray deterministically and caches"
          COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scenes/check_reference.py --pencil $<TARGET_FILE:pencil>)
 set_tests_properties("reference: pencil reference runs POV-Ray deterministically and caches" PROPERTIES LABELS reference)
