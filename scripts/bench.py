@@ -40,6 +40,8 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "tests", "render"))
+from check_pencil_bound import compare  # noqa: E402  (pencil compare with a parsed JSON report)
 TOLERANCES = [0.125, 0.25, 0.5, 1, 2, 4]
 FIELDS = ["scene", "width", "height", "renderer", "tolerance", "threads", "seconds", "peak_mib", "rays",
           "rays_per_pixel", "proven_per_pixel", "max_error", "p999_error", "mean_error", "within_bound", "bound_ratio_p99",
@@ -60,14 +62,6 @@ def timed(cmd, cwd=None):
     if code != 0:
         raise RuntimeError(f"{os.path.basename(cmd[0])} exited {code}: {err.strip()[-300:]}")
     return elapsed, usage.ru_maxrss / 1024.0
-
-
-def compare(pencil, ours, ref, report):
-    r = subprocess.run([pencil, "compare", ours, ref, "--report", report, "--quiet"], capture_output=True, text=True)
-    if r.returncode not in (0, 1):
-        raise RuntimeError(f"pencil compare failed: {r.stderr.strip()[-300:]}")
-    with open(report) as f:
-        return json.load(f)
 
 
 def configurations(tolerances):

@@ -21,21 +21,18 @@ import concurrent.futures
 import json
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from run_render_golden import renderable  # noqa: E402
+from run_render_golden import renderable, run  # noqa: E402
 
-
-def run(cmd, timeout=600):
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    return r.returncode, r.stdout + r.stderr
+TIMEOUT = 600  # seconds per command
 
 
 def compare(pencil, ours, ref, report):
-    rc, text = run([pencil, 'compare', ours, ref, '--report', report, '--quiet'])
+    """`pencil compare` with a JSON report, returned parsed (exit 1, some pixels outside, is a result)."""
+    rc, text = run([pencil, 'compare', ours, ref, '--report', report, '--quiet'], TIMEOUT)
     if rc not in (0, 1):
         raise RuntimeError('pencil compare failed (exit %d): %s' % (rc, text.strip()[-300:]))
     with open(report) as f:
@@ -52,7 +49,7 @@ def check(scene, size, args, workdir):
     for cmd in ([args.pencil, 'render', scene, '-o', pencil_exr, '--mode', 'pencil'] + dims,
                 [args.pencil, 'render', scene, '-o', exact_exr, '--mode', 'exact'] + dims,
                 [args.pencil, 'reference', scene, '-o', ref, '--bits', '16', '--linear'] + dims):
-        rc, text = run(cmd)
+        rc, text = run(cmd, TIMEOUT)
         if rc != 0:
             return False, 'FAIL %s: %s failed (exit %d): %s' % (name, cmd[1], rc, text.strip()[-300:]), None
     bound = compare(args.pencil, pencil_exr, exact_exr, os.path.join(out, 'bound.json'))

@@ -101,15 +101,13 @@ Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rg
     return reflec;
 }
 
-double lightAttenuation(const LightSource& light, const Vec3& toLight, double distance) {
+double lightAttenuation(const LightSource& light, double cosSpot, double distance) {
     double a = 1.0;
     if (light.spotlight) {
-        Vec3 spotDir = (light.pointAt - light.position).normalized();
-        double cosTheta = -toLight.dot(spotDir);
-        if (cosTheta <= 0.0) return 0.0;
-        a = std::pow(cosTheta, light.tightness);
+        if (cosSpot <= 0.0) return 0.0;
+        a = std::pow(cosSpot, light.tightness);
         double cosRadius = std::cos(light.radius * M_PI / 180.0), cosFalloff = std::cos(light.falloff * M_PI / 180.0);
-        if (cosRadius > 0.0 && cosTheta < cosRadius) a *= cubicSpline(cosFalloff, cosRadius, cosTheta);
+        if (cosRadius > 0.0 && cosSpot < cosRadius) a *= cubicSpline(cosFalloff, cosRadius, cosSpot);
     }
     if (a > 0.0 && light.fadePower > 0.0 && std::abs(light.fadeDistance) > kEpsilon)
         a *= 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
@@ -219,19 +217,21 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
         dL = 2.0 * u->pointError / distance; // |change of a unit vector| <= 2 |change| / length
         dDistance = u->pointError;
     }
-    Vec3 spotDir = (light.pointAt - light.position).normalized();
+    // The axis of a spotlight or parallel light (only those need it: a normalisation per light).
+    const Vec3 spotDir = light.spotlight || light.parallel ? Vec3((light.pointAt - light.position).normalized()) : Vec3::Zero();
     if (light.parallel) {
         distance *= -spotDir.dot(toLight);
         toLight = -spotDir;
         dL = 0.0;
     }
-    const double a = lightAttenuation(light, toLight, distance);
+    const double cosSpot = light.spotlight ? -toLight.dot(spotDir) : 1.0;
+    const double a = lightAttenuation(light, cosSpot, distance);
     Rgb lightColour = light.colour * a;
     const double cosLight = normal.dot(toLight);
     double dA = 0.0, dc = 0.0;
     bool mayBeOff = false;
     if (u) {
-        if (light.spotlight || light.fadePower > 0.0) dA = pencils::attenuationVariation(light, -toLight.dot(spotDir), distance, dL, dDistance);
+        if (light.spotlight || light.fadePower > 0.0) dA = pencils::attenuationVariation(light, cosSpot, distance, dL, dDistance);
         dc = u->normalError + dL;
         double colourMax = light.colour.abs().maxCoeff();
         if ((a + dA) * colourMax < kEpsilon || cosLight + dc < kEpsilon) return Rgb::Zero(); // off everywhere in reach

@@ -122,8 +122,9 @@ Vec3 facingNormal(const Hit& hit, const Ray& ray);
 // The Fresnel-or-falloff reflectivity of a finish at incidence cosine `cosIncidence`
 // (ComputeReflectivity), and the metallic tint; `ior` is the relative ior for fresnel.
 Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rgb& pigment);
-// Spotlight cone and distance fade (Attenuate_Light) for a light seen along toLight at distance.
-double lightAttenuation(const LightSource& light, const Vec3& toLight, double distance);
+// Spotlight cone and distance fade (Attenuate_Light) for a light at `distance` whose axis makes
+// cosine `cosSpot` with the direction from the light to the point (ignored for other lights).
+double lightAttenuation(const LightSource& light, double cosSpot, double distance);
 // POV-Ray's empirical metallic term for a cosine, and the light colour it tints.
 double metallicF(double cosine);
 

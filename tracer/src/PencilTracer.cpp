@@ -25,6 +25,23 @@ bool convexSimple(const Primitive& p) {
            (p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Ellipsoid || p.kind == PrimitiveKind::Plane);
 }
 
+// The ray of rays[*begin..*end) nearest the mean of their directions (a sub-pencil's axial ray).
+template <class It>
+std::size_t nearestToMean(const std::vector<PencilRay>& rays, It begin, It end) {
+    Vec3 mean = Vec3::Zero();
+    for (It it = begin; it != end; ++it) mean += rays[*it].ray.direction;
+    std::size_t best = *begin;
+    double bestDot = -INFINITY;
+    for (It it = begin; it != end; ++it) {
+        double c = rays[*it].ray.direction.dot(mean);
+        if (c > bestDot) {
+            bestDot = c;
+            best = *it;
+        }
+    }
+    return best;
+}
+
 // (q - centre) . d in the sphere's own space: positive where a ray at q along d points away
 // from the centre of a sphere or ellipsoid.
 double outward(const Primitive& p, Vec3 q, Vec3 d) {
@@ -201,11 +218,8 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
     exact::Hit hit;
     if (!geometry_.nearest(live[central].ray, exact::kBoundHuge, false, hit, ctx.scratch, ctx.rays)) {
         // Nothing along the central ray: provably nothing along any, or split.
-        std::vector<const Primitive*>& near = f.near;
-        near.clear();
-        bool complete = geometry_.objectsMeeting(cone, false, kCandidateLimit, near);
-        if (complete && from && departs(*from, live)) near.erase(std::remove(near.begin(), near.end(), from), near.end());
-        if (!complete || !near.empty()) return split(live, level, interiors, continued, from, camera, colour, error, ctx);
+        if (!outOfReach(cone, cone.length - cone.setBack, nullptr, from, live, ctx))
+            return split(live, level, interiors, continued, from, camera, colour, error, ctx);
         markPencil(live, camera, ctx);
         for (const PencilRay& r : live) {
             colour[r.slot] = tracer_.background();
@@ -225,16 +239,16 @@ void PencilTracer::markPencil(const std::vector<PencilRay>& rays, bool camera, P
     for (const PencilRay& r : rays) ctx.pencilIds[static_cast<std::size_t>(r.py) * ctx.imageWidth + r.px] = id;
 }
 
-bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitive& surface, const Primitive* from,
+bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitive* surface, const Primitive* from,
                               const std::vector<PencilRay>& rays, PencilContext& ctx) const {
     RayCone reach = cone;
     reach.length = cone.setBack + length * (1.0 + 1e-9) + 1e-9;
     std::vector<const Primitive*>& near = ctx.frame().near;
     near.clear();
     if (!geometry_.objectsMeeting(reach, false, kCandidateLimit, near)) return false;
-    bool fromDeparts = from && from != &surface && departs(*from, rays);
+    bool fromDeparts = from && from != surface && departs(*from, rays);
     for (const Primitive* p : near)
-        if (p != &surface && !(fromDeparts && p == from)) return false;
+        if (p != surface && !(fromDeparts && p == from)) return false;
     return true;
 }
 
@@ -330,21 +344,12 @@ void PencilTracer::shadeSubPencils(std::vector<PencilRay>& rays, int level,
         if (worst <= budget_.tolerance() || worst > 2.0 * budget_.tolerance()) continue;
         for (int quarter = 0; quarter < 4; ++quarter) {
             members.clear();
-            Vec3 mean = Vec3::Zero();
             for (std::size_t j = sp.first; j < sp.last; ++j) {
                 std::size_t i = f.order[j];
-                if (((rays[i].px >> 1 & 1) | (rays[i].py >> 1 & 1) << 1) != quarter) continue;
-                members.push_back(i);
-                mean += rays[i].ray.direction;
+                if (((rays[i].px >> 1 & 1) | (rays[i].py >> 1 & 1) << 1) == quarter) members.push_back(i);
             }
             if (members.size() < 2) continue;
-            std::size_t sample = members[0];
-            double best = -INFINITY;
-            for (std::size_t i : members)
-                if (rays[i].ray.direction.dot(mean) > best) {
-                    best = rays[i].ray.direction.dot(mean);
-                    sample = i;
-                }
+            std::size_t sample = nearestToMean(rays, members.begin(), members.end());
             shareShading(members, sample, rays, level, interiors, hints, checker, colour, error, ctx);
         }
     }
@@ -377,7 +382,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         double r = ball ? surface.radius : 0.5 * (surface.bounds.max - surface.bounds.min).norm();
         double far = (c - cone.apex).dot(cone.axis) + r - cone.setBack;
         // Nothing before the far side: proven without the hits; else the hits may still be.
-        proven = outOfReach(cone, std::max(far, 0.0), surface, from, rays, ctx);
+        proven = outOfReach(cone, std::max(far, 0.0), &surface, from, rays, ctx);
     }
 
     // A plane: its depth along each ray is a closed form, so prove before computing hits.
@@ -389,7 +394,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
             if (!(std::abs(nd) >= exact::kEpsilon && t >= exact::kDepthTolerance && t <= exact::kMaxDistance)) return false;
             farthest = std::max(farthest, t);
         }
-        if (!outOfReach(cone, farthest, surface, from, rays, ctx)) return false;
+        if (!outOfReach(cone, farthest, &surface, from, rays, ctx)) return false;
         proven = true;
     }
 
@@ -420,17 +425,8 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
             std::size_t last = first;
             while (last < n && block(order[last]) == block(order[first])) ++last;
             // The sub-pencil's axial ray: the one nearest its mean direction.
-            Vec3 mean = Vec3::Zero();
-            for (std::size_t j = first; j < last; ++j) mean += rays[order[j]].ray.direction;
-            std::size_t axial = order[first];
-            double best = -INFINITY;
-            for (std::size_t j = first; j < last; ++j) {
-                double c = rays[order[j]].ray.direction.dot(mean);
-                if (c > best) {
-                    best = c;
-                    axial = order[j];
-                }
-            }
+            const std::size_t axial = nearestToMean(rays, order.begin() + static_cast<long>(first),
+                                                    order.begin() + static_cast<long>(last));
             exactHit(axial);
             ParaxialSurface model;
             bool ok = state[axial] == 1 && last - first > 1 && model.build(surface, rays[axial].ray, hits[axial], k);
@@ -462,7 +458,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         farthest = std::max(farthest, (hits[i].point - rays[i].ray.origin).norm() +
                                           (state[i] == 2 ? predicted[i].pointError : 0.0));
     }
-    if (!proven && !outOfReach(cone, farthest, surface, from, rays, ctx)) return false;
+    if (!proven && !outOfReach(cone, farthest, &surface, from, rays, ctx)) return false;
     markPencil(rays, camera, ctx);
 
     // Shadow volumes of all shaded points toward each light.
@@ -497,14 +493,15 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
                 continue;
             }
             if (light.shadowless) continue;
+            // A parallel light's direction toward it, the same for every point.
+            const Vec3 lightAxis = light.parallel ? Vec3(-(light.pointAt - light.position).normalized()) : Vec3::Zero();
             bool clear = false;
             std::vector<const Primitive*>& found = f.found;
             found.clear();
             bool complete = false;
             if (li < 64) {
                 if (light.parallel) {
-                    Vec3 toLight = -(light.pointAt - light.position).normalized();
-                    ShadowCapsule capsule{centre, toLight, (light.position - centre).dot(toLight) + radius, radius};
+                    ShadowCapsule capsule{centre, lightAxis, (light.position - centre).dot(lightAxis) + radius, radius};
                     complete = geometry_.objectsMeeting(capsule, true, kOccluderLimit, found);
                 } else {
                     RayCone cone;
@@ -517,8 +514,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
                 bool selfClear = outside;
                 for (std::size_t i = 0; i < n && selfClear; ++i) {
                     if (!state[i]) continue;
-                    Vec3 toLight = light.parallel ? Vec3(-(light.pointAt - light.position).normalized())
-                                                  : Vec3((light.position - hits[i].point).normalized());
+                    Vec3 toLight = light.parallel ? lightAxis : Vec3((light.position - hits[i].point).normalized());
                     Vec3 normal = state[i] == 2 ? predicted[i].normal : exact::facingNormal(hits[i], rays[i].ray);
                     double spread = state[i] == 2 ? predicted[i].normalError + 2.0 * predicted[i].pointError /
                                                                                       (light.position - hits[i].point).norm()

@@ -123,9 +123,9 @@ private:
     void shadeSubPencils(std::vector<PencilRay>& rays, int level,
                          const InteriorStack& interiors, const exact::ShadowHints& hints, const CheckerGuard& checker,
                          Rgb* colour, Rgb* error, PencilContext& ctx) const;
-    // No object but `surface` (and `from`, if the rays leave it for good) can meet a ray of the
-    // cone before depth `length`.
-    bool outOfReach(const RayCone& cone, double length, const Primitive& surface, const Primitive* from,
+    // No object but `surface` (if any) and `from` (if the rays leave it for good) can meet a ray
+    // of the cone before depth `length`.
+    bool outOfReach(const RayCone& cone, double length, const Primitive* surface, const Primitive* from,
                     const std::vector<PencilRay>& rays, PencilContext& ctx) const;
     // Proves that every ray's first surface is `surface` and shades them, or returns false
     // (having written nothing) when it cannot.
