@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include "PngFile.h"
 
 #include "pencil/compare/AtomicFile.h"
@@ -161,6 +162,9 @@ bool writeStages(PngSession& s, PngWrite& w) {
     png_color_8 sig{};
     sig.red = sig.green = sig.blue = static_cast<png_byte>(w.bits);
     png_set_sBIT(s.png, s.info, &sig);
+    if (const char* e = std::getenv("PNGLVL")) png_set_compression_level(s.png, std::atoi(e));
+    if (const char* e = std::getenv("PNGFILT")) png_set_filter(s.png, 0, std::atoi(e));
+    if (const char* e = std::getenv("PNGSTRAT")) png_set_compression_strategy(s.png, std::atoi(e));
     png_write_info(s.png, s.info);
     png_write_image(s.png, w.rows.data());
     png_write_end(s.png, nullptr);

@@ -62,7 +62,7 @@ Rgb ExactTracer::trace(const Ray& ray, double weight, int level, const InteriorS
                        RayCounters& counters, std::vector<Hit>& scratch) const {
     if (level >= scene_.settings.maxTraceLevel || weight < scene_.settings.adcBailout) return Rgb::Zero();
     Hit hit;
-    if (!geometry_.nearest(ray, kBoundHuge, false, hit, scratch, counters)) return background_;
+    if (!geometry_.nearest(ray, kBoundHuge, false, hit, scratch, counters)) return background(ray.direction);
     return shade(hit, ray, weight, continued ? level : level + 1, interiors, counters, scratch);
 }
 

@@ -91,7 +91,9 @@ public:
         return exponent != 1.0 ? Rgb(coefficient * colour.pow(1.0 / exponent)) : Rgb(coefficient * colour);
     }
 
-    const Rgb& background() const { return background_; }
+    // The colour a ray that meets nothing brings back (the scene's background), by its direction
+    // so that a direction-dependent sky is evaluated exactly for every ray in both modes.
+    Rgb background(const Vec3& /*direction*/) const { return background_; }
     double effectiveVersion() const { return effectiveVersion_; }
 
     // Attenuates `colour` by the objects between point and the light; false when fully blocked.

@@ -146,6 +146,7 @@ public:
     }
     bool constantNear(const Vec3& point, double radius) const {
         if (pigment_.kind == Pigment::Kind::Solid) return true;
+        if (pigment_.kind != Pigment::Kind::Checker) return false; // other patterns vary continuously
         const auto& inv = pigment_.transform.inverse;
         Vec3 q = inv.block<3, 3>(0, 0) * point + inv.block<3, 1>(0, 3);
         double size = point.norm();
@@ -222,7 +223,7 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
             return split(live, level, interiors, continued, from, camera, colour, error, ctx);
         markPencil(live, camera, ctx);
         for (const PencilRay& r : live) {
-            colour[r.slot] = tracer_.background();
+            colour[r.slot] = tracer_.background(r.ray.direction);
             error[r.slot] = Rgb::Zero();
         }
         ctx.stats.backgroundRays += live.size();
