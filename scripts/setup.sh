@@ -9,6 +9,7 @@ PACKAGES=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
   libopenmesh-dev libopenexr-dev libimath-dev libpng-dev
   libtbb-dev catch2
+  clang libclang-rt-14-dev
   povray povray-includes povray-examples
   python3 python3-matplotlib python3-numpy parallel
 )

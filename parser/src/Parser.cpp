@@ -8,6 +8,15 @@
 
 #include <pthread.h>
 
+// AddressSanitizer builds: GCC says so with __SANITIZE_ADDRESS__, clang with __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define PENCIL_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PENCIL_ADDRESS_SANITIZER 1
+#endif
+#endif
+
 namespace pencil {
 namespace sdl {
 
@@ -132,7 +141,7 @@ Scene runParser(const ParseOptions& options, const std::function<std::uint32_t(s
     auto body = [](void* p) -> void* {
         auto* j = static_cast<Job*>(p);
         try {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(PENCIL_ADDRESS_SANITIZER)
             // AddressSanitizer mishandles exceptions thrown far down a very deep stack.
             const std::size_t budget = std::size_t(48) << 20;
 #else
