@@ -105,3 +105,10 @@ endif()
 target_include_directories(stress_tests PRIVATE ${PROJECT_SOURCE_DIR}/tracer/src ${PROJECT_SOURCE_DIR}/parser/src
                            ${PROJECT_SOURCE_DIR}/tests/unit)
 catch_discover_tests(stress_tests TEST_PREFIX "stress: " PROPERTIES LABELS stress)
+
+# A minute of libFuzzer over the parser (ASan + UBSan): fuzz.py configures a clang build folder
+# of its own (only the parser library and the fuzzer) and fails on any finding.
+add_test(NAME "fuzz: a minute of libFuzzer over the parser finds nothing"
+         COMMAND ${SYSTEM_PYTHON3} ${PROJECT_SOURCE_DIR}/fuzz/fuzz.py --seconds 60
+                 --build-dir ${CMAKE_BINARY_DIR}/fuzz-clang)
+set_tests_properties("fuzz: a minute of libFuzzer over the parser finds nothing" PROPERTIES LABELS fuzz TIMEOUT 900)
