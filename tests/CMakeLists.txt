@@ -97,6 +97,7 @@ find_library(STRESS_MPFR_LIBRARY mpfr)
 add_executable(stress_tests
   unit/main.cpp
   stress/StressTest.cpp
+  stress/CausticTest.cpp
 )
 target_link_libraries(stress_tests PRIVATE pencil_parser pencil_tracer CGAL::CGAL Catch2::Catch2)
 if(STRESS_MPFR_LIBRARY AND STRESS_GMP_LIBRARY)

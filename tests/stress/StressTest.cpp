@@ -10,10 +10,10 @@
 #include "Primitive.h"
 #include "SystemMatrix.h"
 
+#include "Oracle.h"
 #include "TestScene.h"
 #include "pencil/tracer/Render.h"
 
-#include <CGAL/Gmpfr.h>
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -24,6 +24,7 @@
 
 using namespace pencil;
 using namespace pencil::exact;
+using namespace pencil::stress;
 
 namespace {
 // The exact root a computed depth stands for: the one nearest to it.
@@ -36,50 +37,6 @@ double nearestRoot(const std::vector<double>& roots, double depth) {
 } // namespace
 
 namespace {
-
-constexpr double u = 0x1p-53; // unit roundoff of double
-constexpr int kBits = 512;    // oracle precision: its own error (2^-512) is negligible
-
-using M = CGAL::Gmpfr;
-M m(double x) { return M(x, kBits); }
-double dbl(const M& x) { return CGAL::to_double(x); }
-
-struct MV {
-    M x, y, z;
-};
-MV mv(const Vec3& v) { return {m(v.x()), m(v.y()), m(v.z())}; }
-M dot(const MV& a, const MV& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-MV operator-(const MV& a, const MV& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-MV operator+(const MV& a, const MV& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-MV operator*(const M& s, const MV& a) { return {s * a.x, s * a.y, s * a.z}; }
-M msqrt(const M& x) { return CGAL::sqrt(x); }
-MV normalized(const MV& a) {
-    M n = msqrt(dot(a, a));
-    return {a.x / n, a.y / n, a.z / n};
-}
-MV matVec(const Eigen::Matrix3d& A, const MV& v) {
-    auto row = [&](int i) { return m(A(i, 0)) * v.x + m(A(i, 1)) * v.y + m(A(i, 2)) * v.z; };
-    return {row(0), row(1), row(2)};
-}
-double mnorm(const MV& a) { return dbl(msqrt(dot(a, a))); }
-
-// Worst errors seen in one test case, printed as a one-line summary at its end.
-struct Worst {
-    std::string name;
-    double rel = 0, ratio = 0;
-    long compared = 0, decided = 0, banded = 0;
-    void add(double err, double exact, double bound) {
-        ++compared;
-        double scale = std::abs(exact);
-        if (scale > 0) rel = std::max(rel, err / scale);
-        if (bound > 0) ratio = std::max(ratio, err / bound);
-    }
-    ~Worst() {
-        std::cout << "[stress] " << name << ": worst relative error " << rel << ", worst error/bound " << ratio
-                  << " (" << compared << " values compared, " << decided << " decisions checked, " << banded
-                  << " inside the stated band)" << std::endl;
-    }
-};
 
 std::vector<Hit> hitsOf(const Primitive& p, const Ray& ray) {
     std::vector<Hit> hits;
@@ -226,9 +183,6 @@ Ray grazingRay(const Vec3& c, double r, double s, double L, std::mt19937_64& g) 
 }
 
 } // namespace
-
-// Set the default precision once, before any oracle value exists.
-[[maybe_unused]] static const bool kPrecisionSet = (CGAL::Gmpfr::set_default_precision(kBits), true);
 
 TEST_CASE("spheres: grazing rays, double roots, radii 1e-6..1e6, far translations", "[stress][sphere]") {
     Worst w{"spheres grazing/translated/far"};

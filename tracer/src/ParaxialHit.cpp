@@ -95,11 +95,13 @@ bool ParaxialSurface::predict(const exact::Ray& ray, ParaxialPrediction& out) co
     // The shading normal faces the ray; the facing must not be in doubt.
     double facing = nLin.dot(d);
     if (facing <= dn + 1e-9) return false;
+    // A refused prediction leaves `out` as it was (no NaN reaches a caller that looks anyway).
+    if (!std::isfinite(dp) || !std::isfinite(dn) || !pLin.allFinite()) return false;
     out.point = pLin;
     out.normal = -nLin;
     out.pointError = dp;
     out.normalError = dn;
-    return std::isfinite(dp) && std::isfinite(dn);
+    return true;
 }
 
 } // namespace pencil::pencils

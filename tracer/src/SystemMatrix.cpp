@@ -1,6 +1,5 @@
 #include "SystemMatrix.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 namespace pencil::pencils {
@@ -88,12 +87,45 @@ SystemMatrix interfaceMatrix(const Interface& i) {
     return t;
 }
 
-Vec2 focalDistances(const SystemMatrix& t, double kOut) {
+Vec2 focalDistances(const SystemMatrix& t, double kOut, int* count) {
+    // det(B + w D) = det D w^2 + beta w + det B with w = z / k', solved in the cancellation-free
+    // pair q / a, c / q (D^-1 B would divide by det D, which vanishes for a collimated pencil).
+    // B and D are first scaled by powers of two (exactly) to a largest entry in [1, 2): det D
+    // of a tiny D would underflow to 0 and lose a root.
     Mat2 B = t.block<2, 2>(0, 2), D = t.block<2, 2>(2, 2);
-    Eigen::EigenSolver<Mat2> es(D.inverse() * B);
-    Vec2 z;
-    for (int j = 0; j < 2; ++j) z[j] = -kOut * es.eigenvalues()[j].real();
-    if (z[0] > z[1]) std::swap(z[0], z[1]);
+    Vec2 z = Vec2::Zero();
+    int n = 0;
+    double sB = B.cwiseAbs().maxCoeff(), sD = D.cwiseAbs().maxCoeff();
+    if (!(sD > 0.0) || !std::isfinite(sD) || !std::isfinite(sB)) {
+        if (count) *count = 0; // D = 0: collimated in every direction (or no matrix at all)
+        return z;
+    }
+    const int eB = sB > 0.0 ? std::ilogb(sB) : 0, eD = std::ilogb(sD);
+    B = B.unaryExpr([eB](double x) { return std::scalbn(x, -eB); });
+    D = D.unaryExpr([eD](double x) { return std::scalbn(x, -eD); });
+    double a = D.determinant(), c = B.determinant();
+    double beta = B(0, 0) * D(1, 1) + D(0, 0) * B(1, 1) - B(0, 1) * D(1, 0) - D(0, 1) * B(1, 0);
+    auto keep = [&](double w) {
+        double zk = kOut * std::scalbn(w, eB - eD);
+        if (std::isfinite(zk)) z[n++] = zk;
+    };
+    if (a == 0.0) {
+        if (beta != 0.0) keep(-c / beta);
+    } else {
+        double disc = beta * beta - 4.0 * a * c;
+        if (disc >= 0.0) {
+            double q = -0.5 * (beta + std::copysign(std::sqrt(disc), beta));
+            if (q != 0.0) {
+                keep(q / a);
+                keep(c / q);
+            } else {
+                keep(0.0); // beta = c = 0: a double root at 0
+                keep(0.0);
+            }
+        }
+    }
+    if (n == 2 && z[0] > z[1]) std::swap(z[0], z[1]);
+    if (count) *count = n;
     return z;
 }
 

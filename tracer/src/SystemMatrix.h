@@ -56,7 +56,10 @@ Interface makeInterface(const Quadric& surface, const Vec3& point, const Vec3& i
 SystemMatrix interfaceMatrix(const Interface& i);
 
 // The astigmatic focal distances after the last surface of a pencil from a point source with
-// accumulated T = [[A, B], [C, D]]: the roots of det(B + z D / k') = 0, z = -k' eig(D^-1 B).
-Vec2 focalDistances(const SystemMatrix& t, double kOut);
+// accumulated T = [[A, B], [C, D]]: the real roots of det(B + z D / k') = 0 (z = -k' eig(D^-1 B)
+// where D is invertible), ascending. `count` (if given) receives how many exist, 0 to 2: a
+// pencil that leaves collimated along a principal direction (det D = 0) has no focus there, and
+// a complex pair none; the missing entries are 0. Never NaN or infinite, even for a singular D.
+Vec2 focalDistances(const SystemMatrix& t, double kOut, int* count = nullptr);
 
 } // namespace pencil::pencils
