@@ -9,8 +9,10 @@ project(pencil_fuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Without a build type: -O1 with line tables, quick to compile and enough for the sanitizers'
+# stack traces.
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+  add_compile_options(-O1 -gline-tables-only)
 endif()
 
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

@@ -79,9 +79,10 @@ def build(build_dir, target):
     if not clang:
         sys.exit("fuzz.py: clang++ is not installed (scripts/setup.sh installs it)")
     if not os.path.isfile(os.path.join(build_dir, "build.ninja")):
-        subprocess.run(["cmake", "-S", HERE, "-B", build_dir, "-G", "Ninja", "-DCMAKE_CXX_COMPILER=" + clang,
-                        "-DCMAKE_BUILD_TYPE=RelWithDebInfo"], check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(["cmake", "--build", build_dir, "--target", target + "_fuzzer"], check=True)
+        subprocess.run(["cmake", "-S", HERE, "-B", build_dir, "-G", "Ninja", "-DCMAKE_CXX_COMPILER=" + clang],
+                       check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(["cmake", "--build", build_dir, "--target", target + "_fuzzer", "-j", str(os.cpu_count() or 1)],
+                   check=True)
     return os.path.join(build_dir, target + "_fuzzer")
 
 
