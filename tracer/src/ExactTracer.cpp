@@ -44,10 +44,7 @@ double metallicF(double cosine) {
 
 Colour pigmentAt(const Pigment& pigment, const Vec3& point) {
     if (pigment.kind == Pigment::Kind::Solid) return pigment.colour;
-    Vec3 p = pigment.transform.inverse.block<3, 3>(0, 0) * point + pigment.transform.inverse.block<3, 1>(0, 3);
-    long sum = static_cast<long>(std::floor(p.x() + kEpsilon)) + static_cast<long>(std::floor(p.y() + kEpsilon)) +
-               static_cast<long>(std::floor(p.z() + kEpsilon));
-    return pigment.checker[(sum & 1) ? 1 : 0];
+    return patterns::pigmentColour(pigment, point);
 }
 
 ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry) : scene_(scene), geometry_(geometry) {
@@ -328,6 +325,14 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
     // shadow ray starts inside the interiors the eye ray was in, and interior fade applies to
     // the stretches it travels inside them (ComputeShadowTexture).
     Ray ray{point, toLight};
+    if (geometry_.opaqueShadows()) {
+        // Every hit blocks completely, so the first found decides; the nearest-hit loop below
+        // would stop at the nearest one with the same answer (its range check made the bound).
+        ++counters.shadow;
+        if (!geometry_.occluded(ray, distance - kSmallTolerance, occluders, scratch, counters)) return true;
+        colour = Rgb::Zero();
+        return false;
+    }
     InteriorStack interiors = eyeInteriors;
     double remaining = distance;
     for (int guard = 0; guard < 1000; ++guard) {

@@ -6,20 +6,6 @@
 
 namespace pencil::exact {
 
-bool Aabb::hit(const Vec3& origin, const Vec3& invDir, double tMax) const {
-    double t0 = 0.0, t1 = tMax;
-    for (int i = 0; i < 3; ++i) {
-        double a = (min[i] - origin[i]) * invDir[i];
-        double b = (max[i] - origin[i]) * invDir[i];
-        if (a > b) std::swap(a, b);
-        // NaN (0 * inf on a slab edge) must not reject: compare so that NaN keeps the interval.
-        if (a > t0) t0 = a;
-        if (b < t1) t1 = b;
-        if (t0 > t1) return false;
-    }
-    return true;
-}
-
 namespace {
 
 Vec3 objectPoint(const Transform& t, const Vec3& p) { return t.inverse.block<3, 3>(0, 0) * p + t.inverse.block<3, 1>(0, 3); }

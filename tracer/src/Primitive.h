@@ -6,6 +6,7 @@
 #include "pencil/tracer/Quadric.h"
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace pencil::exact {
@@ -27,7 +28,20 @@ struct Ray {
 struct Aabb {
     Vec3 min = Vec3::Constant(-kBoundHuge), max = Vec3::Constant(kBoundHuge);
     bool infinite() const { return (max - min).maxCoeff() >= kBoundHuge; }
-    bool hit(const Vec3& origin, const Vec3& invDir, double tMax) const;
+    // Slab test; inline because the BVH traversal calls it for every node it visits.
+    bool hit(const Vec3& origin, const Vec3& invDir, double tMax) const {
+        double t0 = 0.0, t1 = tMax;
+        for (int i = 0; i < 3; ++i) {
+            double a = (min[i] - origin[i]) * invDir[i];
+            double b = (max[i] - origin[i]) * invDir[i];
+            if (a > b) std::swap(a, b);
+            // NaN (0 * inf on a slab edge) must not reject: compare so that NaN keeps the interval.
+            if (a > t0) t0 = a;
+            if (b < t1) t1 = b;
+            if (t0 > t1) return false;
+        }
+        return true;
+    }
 };
 
 struct Primitive;

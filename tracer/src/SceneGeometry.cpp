@@ -178,6 +178,7 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
         else bounded.push_back(p);
     }
     ordered_ = std::move(bounded);
+    for (const Primitive& p : store_) opaqueShadows_ = opaqueShadows_ && p.opaque;
     if (!ordered_.empty()) buildBvh(0, static_cast<int>(ordered_.size()));
 }
 
@@ -209,6 +210,7 @@ int SceneGeometry::buildBvh(int first, int count) {
     int right = buildBvh(first + count / 2, count - count / 2);
     nodes_[index].left = left;
     nodes_[index].right = right;
+    nodes_[index].axis = axis;
     return index;
 }
 
@@ -246,11 +248,53 @@ bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit
             for (int i = n.first; i < n.first + n.count; ++i)
                 consider(*ordered_[i], ray, shadowRay, closest, best, found, scratch, counters);
         } else if (top + 2 <= 128) {
+            // The nearer child first, so that its hits shorten the search of the farther one.
+            bool leftFirst = ray.direction[n.axis] >= 0;
+            stack[top++] = leftFirst ? n.right : n.left;
+            stack[top++] = leftFirst ? n.left : n.right;
+        }
+    }
+    return found;
+}
+
+bool SceneGeometry::blocks(const Primitive& p, const Ray& ray, double maxDepth, std::vector<Hit>& scratch,
+                           RayCounters& counters) const {
+    if (p.noShadow) return false;
+    scratch.clear();
+    p.intersect(ray, scratch, counters.tests);
+    for (const Hit& h : scratch)
+        if (h.depth > kSmallTolerance && h.depth >= kMinIsectDepth && h.depth < maxDepth) return true;
+    return false;
+}
+
+bool SceneGeometry::occluded(const Ray& ray, double maxDepth, const std::vector<const Primitive*>* among,
+                             std::vector<Hit>& scratch, RayCounters& counters) const {
+    if (among) {
+        ++counters.listSearches;
+        for (const Primitive* p : *among)
+            if (blocks(*p, ray, maxDepth, scratch, counters)) return true;
+        return false;
+    }
+    ++counters.sceneSearches;
+    for (const Primitive* p : unbounded_)
+        if (blocks(*p, ray, maxDepth, scratch, counters)) return true;
+    if (nodes_.empty()) return false;
+    Vec3 inv(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
+    int stack[128];
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const Node& n = nodes_[stack[--top]];
+        if (!n.box.hit(ray.origin, inv, maxDepth)) continue;
+        if (n.left < 0) {
+            for (int i = n.first; i < n.first + n.count; ++i)
+                if (blocks(*ordered_[i], ray, maxDepth, scratch, counters)) return true;
+        } else if (top + 2 <= 128) {
             stack[top++] = n.right;
             stack[top++] = n.left;
         }
     }
-    return found;
+    return false;
 }
 
 bool SceneGeometry::nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth,

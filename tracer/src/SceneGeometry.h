@@ -27,6 +27,14 @@ public:
     bool nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth, bool shadowRay,
                       Hit& best, std::vector<Hit>& scratch, RayCounters& counters) const;
 
+    // Whether a shadow ray meets any object (no_shadow ones skipped) with kSmallTolerance < depth
+    // < maxDepth: the first hit found ends the search. Searches `among` when given, else the scene.
+    bool occluded(const Ray& ray, double maxDepth, const std::vector<const Primitive*>* among,
+                  std::vector<Hit>& scratch, RayCounters& counters) const;
+    // No object has filter or transmit anywhere: any hit between a point and a light blocks it
+    // completely, so shadow rays need not find the nearest hit.
+    bool opaqueShadows() const { return opaqueShadows_; }
+
     // Every top-level object whose bounds may meet `volume` (a conservative test), appended to
     // `out`; objects with no_shadow are left out for shadow volumes. Returns false, with `out`
     // incomplete, as soon as more than `limit` were found.
@@ -40,9 +48,12 @@ private:
         Aabb box;
         int left = -1, right = -1; // children, or -1 for a leaf
         int first = 0, count = 0;  // leaf: range in ordered_
+        int axis = 0;              // inner node: the split axis (left holds the lower centres)
     };
     const Primitive* build(const Object& object, bool invert);
     int buildBvh(int first, int count);
+    bool blocks(const Primitive& p, const Ray& ray, double maxDepth, std::vector<Hit>& scratch,
+                RayCounters& counters) const;
     void consider(const Primitive& p, const Ray& ray, bool shadowRay, double& closest, Hit& best, bool& found,
                   std::vector<Hit>& scratch, RayCounters& counters) const;
 
@@ -51,6 +62,7 @@ private:
     std::vector<const Primitive*> ordered_;       // bounded top-level objects, BVH leaf order
     std::vector<Node> nodes_;
     int order_ = 0; // scene order of the top-level object being built
+    bool opaqueShadows_ = true;
 };
 
 template <class Volume>
