@@ -106,6 +106,10 @@ endif()
 target_include_directories(stress_tests PRIVATE ${PROJECT_SOURCE_DIR}/tracer/src ${PROJECT_SOURCE_DIR}/parser/src
                            ${PROJECT_SOURCE_DIR}/tests/unit)
 catch_discover_tests(stress_tests TEST_PREFIX "stress: " PROPERTIES LABELS stress)
+add_test(NAME "stress: scenes/stress from the shell: pencil mode's fallback counted, every pixel within its bound"
+         COMMAND ${SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/stress/check_fallback.py --pencil $<TARGET_FILE:pencil>)
+set_tests_properties("stress: scenes/stress from the shell: pencil mode's fallback counted, every pixel within its bound"
+                     PROPERTIES LABELS stress)
 
 # A minute of libFuzzer over the parser (ASan + UBSan): fuzz.py configures a clang build folder
 # of its own (only the parser library and the fuzzer) and fails on any finding.

@@ -372,9 +372,9 @@ TEST_CASE("quadrics: a plane written as a quadric, double roots", "[stress][quad
         }
 }
 
-// KNOWN FAILURE (same cancellation as the a ~ 0 case below): a few random rays through the
-// hyperboloids' walls have |ac| << b^2 (e.g. a = 1.3e-3, b = -2.5, c = 2.6: the near root
-// 0.5287 comes out 6e-14 off against a conditioning bound of 4.4e-15; 3 rays in all).
+// Random rays through the hyperboloids' walls include |ac| << b^2 (e.g. a = 1.3e-3, b = -2.5,
+// c = 2.6), where the textbook formula lost the near root (6e-14 off against a conditioning
+// bound of 4.4e-15) before the quadric used the pair q/a, c/q.
 TEST_CASE("quadrics: hyperboloids near their cone, cone apex", "[stress][quadric]") {
     Worst w{"quadrics hyperboloid/apex"};
     std::mt19937_64 g(99);
@@ -392,11 +392,10 @@ TEST_CASE("quadrics: hyperboloids near their cone, cone apex", "[stress][quadric
         }
 }
 
-// KNOWN FAILURE: t = (-b + sqrt(b^2 - ac)) / a cancels when |ac| << b^2, i.e. when a = d.Ad is
-// tiny but not zero (a paraboloid seen along its axis, a ray parallel to a hyperboloid's or a
-// cone's asymptote up to ~1e-8 rad). The near root then comes out as 0 (and is dropped as below
-// kDepthTolerance) or with a relative error ~ u b^2 / (ac): the surface vanishes for such rays.
-// The stable form t = c / (-b - sign(b) sqrt(disc)) would fix it.
+// t = (-b + sqrt(b^2 - ac)) / a cancels when |ac| << b^2, i.e. when a = d.Ad is tiny but not
+// zero (a paraboloid seen along its axis, a ray parallel to a hyperboloid's or a cone's
+// asymptote up to ~1e-8 rad): the near root came out as 0 (dropped) or with a relative error
+// ~ u b^2 / (ac). The quadric now uses t = c / (-b - sign(b) sqrt(disc)); no root may be missing.
 TEST_CASE("quadrics: near-degenerate a ~ 0 along the ray", "[stress][quadric]") {
     Worst w{"quadrics a~0 along the ray"};
     int missing = 0;
@@ -529,9 +528,11 @@ Rendered renderFinite(const std::string& name, const std::string& sdl) {
     long bad = nonFinite(fb, maxv), badPencil = nonFinite(pf, maxv);
     long outside = 0, bounded = 0;
     double worstRatio = 0;
+    Worst w{"render " + name + ": pencil against exact mode (the oracle here)"};
     for (std::size_t i = 0; i < fb.rgb.size(); ++i) {
         double d = std::abs(double(pf.rgb[i]) - double(fb.rgb[i]));
         double rounding = 2e-7 * std::max(1.0, std::abs(double(fb.rgb[i])));
+        w.add(d, fb.rgb[i], pf.error[i] + rounding);
         outside += d > pf.error[i] + rounding;
         if (pf.error[i] > rounding) {
             ++bounded;
