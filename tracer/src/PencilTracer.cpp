@@ -19,6 +19,8 @@ using exact::SecondaryRay;
 constexpr std::size_t kExactSet = 16;
 // Candidate objects looked at before a set counts as too busy to prove.
 constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
+// Objects a set traced exactly may search through (a list this long costs about a BVH search).
+constexpr std::size_t kListLimit = 12;
 
 bool convexSimple(const Primitive& p) {
     return p.clips.empty() &&
@@ -170,6 +172,49 @@ PencilTracer::PencilTracer(const Scene& scene, const exact::SceneGeometry& geome
 
 void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, const InteriorStack& interiors,
                                 bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    // A few rays together: the objects their cone may meet hold every ray's nearest hit, so
+    // each ray searches only those; the hits, grouped by object, are shaded as a proven set
+    // would be (shadow volumes, and their secondary rays traced as sets). Every hit is exact.
+    PencilFrame& f = ctx.frame();
+    RayCone cone;
+    std::vector<const Primitive*>& listed = f.listed;
+    if (rays.size() >= 2) {
+        f.plain.clear();
+        for (const PencilRay& r : rays) f.plain.push_back(r.ray);
+        listed.clear();
+        if (coneOfRays(f.plain, cone) && geometry_.objectsMeeting(cone, false, kListLimit, listed)) {
+            const std::size_t n = rays.size();
+            f.listHits.resize(n);
+            f.listTops.assign(n, nullptr);
+            for (std::size_t i = 0; i < n; ++i) {
+                const PencilRay& r = rays[i];
+                ++ctx.stats.exactRays;
+                if (geometry_.nearestAmong(listed, r.ray, exact::kBoundHuge, false, f.listHits[i], ctx.scratch, ctx.rays)) {
+                    f.listTops[i] = f.listHits[i].primitive->top;
+                } else {
+                    colour[r.slot] = tracer_.background(r.ray.direction);
+                    error[r.slot] = Rgb::Zero();
+                }
+            }
+            for (std::size_t i = 0; i < n; ++i) {
+                const Primitive* top = f.listTops[i];
+                if (!top) continue;
+                f.groupRays.clear();
+                f.hits.clear();
+                for (std::size_t j = i; j < n; ++j)
+                    if (f.listTops[j] == top) {
+                        f.groupRays.push_back(rays[j]);
+                        f.hits.push_back(f.listHits[j]);
+                        f.listTops[j] = nullptr;
+                    }
+                f.state.assign(f.hits.size(), 1);
+                f.predicted.resize(f.hits.size());
+                f.subPencils.clear();
+                shadeHits(*top, f.groupRays, level, interiors, continued, colour, error, ctx);
+            }
+            return;
+        }
+    }
     for (const PencilRay& r : rays) {
         colour[r.slot] = tracer_.trace(r.ray, r.weight, level, interiors, continued, ctx.rays, ctx.scratch);
         error[r.slot] = Rgb::Zero();
@@ -359,7 +404,6 @@ void PencilTracer::shadeSubPencils(std::vector<PencilRay>& rays, int level,
 bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,
                            const InteriorStack& interiors, bool continued, const Primitive* from, bool camera,
                            Rgb* colour, Rgb* error, PencilContext& ctx) const {
-    const int levelHere = continued ? level : level + 1;
     const std::size_t n = rays.size();
     const std::vector<const Primitive*> only{&surface};
     if (from == &surface && departs(surface, rays)) return false;
@@ -461,6 +505,24 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     }
     if (!proven && !outOfReach(cone, farthest, &surface, from, rays, ctx)) return false;
     markPencil(rays, camera, ctx);
+    shadeHits(surface, rays, level, interiors, continued, colour, error, ctx);
+    return true;
+}
+
+void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& rays, int level,
+                             const InteriorStack& interiors, bool continued, Rgb* colour, Rgb* error,
+                             PencilContext& ctx) const {
+    const int levelHere = continued ? level : level + 1;
+    const std::size_t n = rays.size();
+    PencilFrame& f = ctx.frame();
+    std::vector<Hit>& hits = f.hits;
+    std::vector<ParaxialPrediction>& predicted = f.predicted;
+    std::vector<char>& state = f.state;
+    const std::vector<const Primitive*> only{&surface};
+    auto exactHit = [&](std::size_t i) {
+        ++ctx.stats.surfaceHits;
+        state[i] = geometry_.nearestAmong(only, rays[i].ray, exact::kBoundHuge, false, hits[i], ctx.scratch, ctx.rays) ? 1 : 0;
+    };
 
     // Shadow volumes of all shaded points toward each light.
     Vec3 centre = Vec3::Zero();
@@ -619,7 +681,6 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
         colour[p.slot] = c;
         error[p.slot] = e;
     }
-    return true;
 }
 
 } // namespace pencil::pencils

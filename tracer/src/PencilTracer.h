@@ -57,7 +57,10 @@ struct PencilFrame {
     };
     std::vector<PencilRay> live, first, second;
     std::vector<Ray> plain;
-    std::vector<const Primitive*> near, occluders, found;
+    std::vector<const Primitive*> near, occluders, found, listed;
+    std::vector<PencilRay> groupRays;         // one object's rays of a set traced exactly
+    std::vector<exact::Hit> listHits;          // their hits, by ray
+    std::vector<const Primitive*> listTops;    // the object each ray hit (null: none)
     std::vector<exact::Hit> hits;
     std::vector<ParaxialPrediction> predicted;
     std::vector<char> state;
@@ -129,6 +132,10 @@ private:
                     const std::vector<PencilRay>& rays, PencilContext& ctx) const;
     // Proves that every ray's first surface is `surface` and shades them, or returns false
     // (having written nothing) when it cannot.
+    // Shades rays whose hits on `surface` are in the frame's hits/state (exact or from the
+    // matrices), their secondary rays traced as sets.
+    void shadeHits(const Primitive& surface, std::vector<PencilRay>& rays, int level, const InteriorStack& interiors,
+                   bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     bool shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,
                  const InteriorStack& interiors, bool continued, const Primitive* from, bool camera, Rgb* colour,
                  Rgb* error, PencilContext& ctx) const;
