@@ -1,6 +1,8 @@
 add_library(pencil_tracer
   src/ErrorBudget.cpp
   src/ExactTracer.cpp
+  src/Noise.cpp
+  src/Pattern.cpp
   src/ParaxialHit.cpp
   src/PencilTracer.cpp
   src/PencilVolume.cpp

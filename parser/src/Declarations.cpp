@@ -30,6 +30,11 @@ const char* typeName(const Value& v) {
     case 13: return "a function";
     case 14: return "a macro";
     case 15: return "an unsupported item";
+    case 16: {
+        const auto& m = std::get<std::shared_ptr<const BlendMapItem>>(v);
+        return m && m->value.pigments ? "a pigment_map" : "a color_map";
+    }
+    case 17: return "a sky_sphere";
     }
     return "a value";
 }
@@ -258,6 +263,13 @@ Value Interpreter::parseRValue(bool allowObjects) {
             return std::shared_ptr<const ObjectNode>(parseObject(t));
         }
         switch (t.keyword) {
+        case kw_color_map:
+        case kw_colour_map: return parseColourMap(t);
+        case kw_pigment_map: return parsePigmentMap(t);
+        case kw_sky_sphere: return parseSkySphereItem(t);
+        default: break;
+        }
+        switch (outsidePigment(t.keyword)) {
         case kw_light_source: return parseLight(t);
         case kw_texture: {
             auto tex = parseTexture(t);
@@ -534,7 +546,7 @@ void Interpreter::directiveDefault(const Token& d) {
             tex->value.finish = f->value;
             tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
             defaultTexture_ = tex;
-        } else if (t.kind == TokenKind::Keyword && (t.keyword == kw_unsupported)) {
+        } else if (t.kind == TokenKind::Keyword && (outsidePigment(t.keyword) == kw_unsupported)) {
             unsupported(t, spelling(t) + " in #default");
             skipUnsupportedItem(t);
         } else {

@@ -43,6 +43,7 @@ private:
 Numeric combine(const Numeric& a, const Numeric& b, char op, Interpreter& in, const Token& at);
 Numeric promoteToSize(const Numeric& n, int size);
 Colour toColour(const Numeric& n);
+bool startsNumericValue(Interpreter& in, const Token& t); // a float, vector or colour starts here
 Numeric fromColour(const Colour& c);
 
 } // namespace pencil::sdl

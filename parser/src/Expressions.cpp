@@ -238,7 +238,7 @@ Numeric ExpressionParser::primary() {
             auto it = args.find(t.symbol);
             if (it != args.end()) return it->second;
         }
-        switch (t.keyword) {
+        switch (outsidePigment(t.keyword)) {
         case kw_x: return Numeric::vector3(Vec3::UnitX());
         case kw_y: return Numeric::vector3(Vec3::UnitY());
         case kw_z: return Numeric::vector3(Vec3::UnitZ());

@@ -75,6 +75,15 @@ public:
     bool isObjectStart(const Token& t);
     std::shared_ptr<const TextureItem> parseTexture(const Token& kw);
     std::shared_ptr<const PigmentItem> parsePigment(const Token& kw);
+    // ---- patterns (Patterns.cpp) ----
+    // The items of a pigment body up to `close` ('}' or, in a pigment_map entry, ']').
+    void parsePigmentBody(const Token& kw, const Token& open, Punct close, PigmentItem& p);
+    bool parsePatternItem(const Token& t, PigmentItem& p); // a pattern keyword or modifier
+    void finishPigment(Pigment& p);                         // POV-Ray's default map (Post_Pigment)
+    std::shared_ptr<const BlendMapItem> parseColourMap(const Token& kw);
+    std::shared_ptr<const BlendMapItem> parsePigmentMap(const Token& kw);
+    std::shared_ptr<const SkySphereItem> parseSkySphereItem(const Token& kw);
+    void parseSkySphere(const Token& kw);                   // the scene's sky_sphere
     std::shared_ptr<const FinishItem> parseFinish(const Token& kw);
     std::shared_ptr<const InteriorItem> parseInterior(const Token& kw);
     std::shared_ptr<const MaterialItem> parseMaterial(const Token& kw);

@@ -45,7 +45,13 @@ namespace pencil::sdl {
     X(texture) X(pigment) X(checker) X(finish) X(ambient) X(diffuse) X(brilliance) X(phong)              \
     X(phong_size) X(specular) X(roughness) X(metallic) X(reflection) X(fresnel) X(exponent)             \
     X(conserve_energy) X(emission) X(interior) X(ior) X(material) X(quick_color) X(quick_colour)        \
-    X(reflection_exponent)
+    X(reflection_exponent)                                                                              \
+    /* patterns (meaningful only in a pigment or sky_sphere: kw_agate .. kw_sky_sphere) */             \
+    X(agate) X(bozo) X(brick) X(crackle) X(gradient) X(granite) X(hexagon) X(leopard) X(marble)        \
+    X(onion) X(radial) X(spotted) X(wood) X(color_map) X(colour_map) X(pigment_map) X(turbulence)      \
+    X(octaves) X(omega) X(lambda) X(frequency) X(phase) X(ramp_wave) X(triangle_wave) X(sine_wave)     \
+    X(scallop_wave) X(cubic_wave) X(poly_wave) X(agate_turb) X(brick_size) X(mortar) X(form)           \
+    X(metric) X(offset) X(solid) X(sky_sphere)
 
 enum Keyword : std::uint16_t {
 #define PENCIL_KEYWORD_ENUM(name) kw_##name,
@@ -57,6 +63,9 @@ enum Keyword : std::uint16_t {
 
 // Returns kw_count when `word` is not a reserved word at all (an identifier).
 Keyword lookupKeyword(std::string_view word);
+// Pattern words: outside a pigment they are reported as unsupported features, as before.
+inline bool isPatternKeyword(Keyword k) { return k >= kw_agate && k <= kw_sky_sphere; }
+inline Keyword outsidePigment(Keyword k) { return isPatternKeyword(k) ? kw_unsupported : k; }
 std::string_view keywordName(Keyword k);
 
 } // namespace pencil::sdl

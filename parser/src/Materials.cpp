@@ -94,81 +94,6 @@ void record(UnsupportedList& list, Interpreter& in, const Token& t, const std::s
 }
 } // namespace
 
-std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
-    Token lb = expect(Punct::LBrace, "after", kw);
-    auto p = std::make_shared<PigmentItem>();
-    p->value = defaultTexture_->value.pigment;
-    bool first = true;
-    for (;; first = false) {
-        Token t = next();
-        if (t.is(Punct::RBrace)) break;
-        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
-        Transform tr;
-        if (parseTransformModifier(t, tr)) {
-            p->value.transform = p->value.transform.then(tr);
-            continue;
-        }
-        if (first && t.kind == TokenKind::Identifier) {
-            Value symValue = valueOf(t);
-            if (auto* pig = std::get_if<std::shared_ptr<const PigmentItem>>(&symValue)) {
-                *p = **pig;
-                continue;
-            }
-        }
-        if (first && startsNumeric(*this, t)) {
-            unget(t);
-            p->value = Pigment{};
-            p->value.kind = Pigment::Kind::Solid;
-            p->value.colour = parseColour();
-            continue;
-        }
-        if (t.is(kw_checker)) {
-            Transform keep = p->value.transform;
-            p->value = Pigment{};
-            p->value.transform = keep;
-            p->value.kind = Pigment::Kind::Checker;
-            for (int i = 0; i < 2; ++i) {
-                Token n = lookahead();
-                if (n.is(kw_pigment)) {
-                    Token pk = next();
-                    auto sub = parsePigment(pk);
-                    if (sub->value.kind != Pigment::Kind::Solid || !sub->value.transform.isIdentity())
-                        record(p->unsupported, *this, pk, "checker of patterned pigments");
-                    p->value.checker[i] = sub->value.colour;
-                } else if (startsNumeric(*this, n)) {
-                    p->value.checker[i] = parseColour();
-                } else {
-                    break;
-                }
-                accept(Punct::Comma);
-            }
-            continue;
-        }
-        if (t.is(kw_quick_color) || t.is(kw_quick_colour)) {
-            parseColour(); // only used by POV-Ray's quality settings below 6
-            continue;
-        }
-        if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
-            record(p->unsupported, *this, t, spelling(t) + " in a pigment");
-            skipBlock(lb);
-            return p;
-        }
-        if (t.is(kw_function)) {
-            record(p->unsupported, *this, t, "function pattern in a pigment");
-            skipBlock(lb);
-            return p;
-        }
-        if (t.is(kw_pigment)) {
-            // pigment { pigment_id } written with the keyword (rare but valid for maps); not supported
-            record(p->unsupported, *this, t, "nested pigment");
-            skipBlock(lb);
-            return p;
-        }
-        unexpected(t, "a colour, checker, a transform or '}' in the pigment");
-    }
-    return p;
-}
-
 std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
     Token lb = expect(Punct::LBrace, "after", kw);
     auto f = std::make_shared<FinishItem>();
@@ -181,7 +106,7 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
         if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         if (copyDeclared(*this, t, first, f, "a finish")) continue;
         if (t.kind != TokenKind::Keyword) unexpected(t, "a finish item or '}'");
-        switch (t.keyword) {
+        switch (outsidePigment(t.keyword)) {
         case kw_ambient: fin.ambient = parseColour().rgb(); break;
         case kw_emission: fin.emission = parseColour().rgb(); break;
         case kw_diffuse:
@@ -232,7 +157,7 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
                 else if (m.is(kw_exponent)) fin.reflectionExponent = parseFloat();
                 else if (m.is(kw_metallic))
                     fin.reflectionMetallic = startsNumeric(*this, lookahead()) ? parseFloat() : 1.0;
-                else if (m.kind == TokenKind::Keyword && m.keyword == kw_unsupported) {
+                else if (m.kind == TokenKind::Keyword && outsidePigment(m.keyword) == kw_unsupported) {
                     record(f->unsupported, *this, m, spelling(m) + " in reflection");
                     skipUnsupportedItem(m);
                 } else
@@ -274,7 +199,7 @@ std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) 
             i.fadePower = parseFloat();
         } else if (t.is(kw_fade_color) || t.is(kw_fade_colour)) {
             i.fadeColour = parseColour().rgb();
-        } else if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+        } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {
             record(in->unsupported, *this, t, spelling(t) + " in an interior");
             skipUnsupportedItem(t);
         } else {
@@ -306,7 +231,7 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
             auto f = parseFinish(t);
             tex->value.finish = f->value;
             tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
-        } else if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+        } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {
             record(tex->unsupported, *this, t, spelling(t) + " in a texture");
             skipUnsupportedItem(t);
         } else if (t.is(kw_checker)) {
@@ -348,7 +273,7 @@ std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) 
             m->texture = tex;
         } else if (t.is(kw_interior)) {
             m->interior = parseInterior(t);
-        } else if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+        } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {
             auto tex = std::make_shared<TextureItem>(m->texture ? *m->texture : *defaultTexture_);
             record(tex->unsupported, *this, t, spelling(t) + " in a material");
             m->texture = tex;

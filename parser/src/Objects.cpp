@@ -166,7 +166,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             node->light = parseLight(t);
             node->object.kind = ObjectKind::Union;
             node->object.shape = CsgShape{};
-        } else if (t.kind == TokenKind::Keyword && t.keyword == kw_unsupported) {
+        } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {
             unsupported(t, spelling(t));
             skipUnsupportedItem(t);
             skipBlock(lb);
@@ -282,7 +282,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             continue;
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "an object modifier or '}'");
-        switch (t.keyword) {
+        switch (outsidePigment(t.keyword)) {
         case kw_texture: {
             auto tex = parseTexture(t);
             if (node->texture) {

@@ -36,7 +36,7 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
             continue;
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a camera modifier or '}'");
-        switch (t.keyword) {
+        switch (outsidePigment(t.keyword)) {
         case kw_perspective: break;
         case kw_cylinder:
             unsupported(t, "cylinder camera");
@@ -131,7 +131,7 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
             continue;
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a light_source modifier or '}'");
-        switch (t.keyword) {
+        switch (outsidePigment(t.keyword)) {
         case kw_color:
         case kw_colour:
         case kw_rgb:
@@ -173,7 +173,7 @@ void Interpreter::parseGlobalSettings(const Token& kw) {
         if (t.is(Punct::RBrace)) break;
         if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         if (t.kind != TokenKind::Keyword) unexpected(t, "a global setting or '}'");
-        switch (t.keyword) {
+        switch (outsidePigment(t.keyword)) {
         case kw_assumed_gamma: {
             Token at = lookahead();
             double g = parseFloat();
@@ -200,7 +200,13 @@ void Interpreter::parseGlobalSettings(const Token& kw) {
             if (!c.is(kw_ascii) && !c.is(kw_utf8) && !c.is(kw_sys)) unexpected(c, "ascii, utf8 or sys");
             break;
         }
-        case kw_noise_generator: parseFloat(); break; // only affects noise patterns, which are unsupported
+        case kw_noise_generator: {
+            Token at = lookahead();
+            double v = parseFloat();
+            if (v < 1 || v > 3) error(at, "noise_generator must be 1, 2 or 3");
+            s.noiseGenerator = static_cast<int>(v);
+            break;
+        }
         case kw_unsupported: {
             std::string name = spelling(t);
             // Settings that change nothing for the supported feature set.
@@ -290,8 +296,12 @@ void Interpreter::parseStatement(const Token& t) {
         addTopLevelObject(parseObject(t), t);
         return;
     }
+    if (t.is(kw_sky_sphere)) {
+        parseSkySphere(t);
+        return;
+    }
     if (t.kind == TokenKind::Keyword) {
-        switch (t.keyword) {
+        switch (outsidePigment(t.keyword)) {
         case kw_camera: {
             auto cam = parseCamera(t);
             scene_.camera = *cam;

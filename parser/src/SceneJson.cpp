@@ -116,12 +116,30 @@ private:
     }
 };
 
-void writePigment(Json& j, const Pigment& p) {
-    j.key("pigment");
+void writePigmentObject(Json& j, const Pigment& p) {
     j.begin('{');
     if (p.kind == Pigment::Kind::Solid) {
         j.field("type", std::string("solid"));
         j.colour("color", p.colour);
+    } else if (p.kind != Pigment::Kind::Checker || !p.map.empty()) {
+        static const char* const kNames[] = {"solid",  "checker", "brick",  "hexagon", "gradient",
+                                             "wood",   "marble",  "onion",  "radial",  "leopard",
+                                             "agate",  "bozo",    "spotted", "granite", "crackle"};
+        j.field("type", std::string(kNames[static_cast<int>(p.kind)]));
+        j.key(p.pigmentMap ? "pigment_map" : "color_map");
+        j.begin('[');
+        for (const auto& e : p.map) {
+            j.begin('[');
+            j.value(static_cast<double>(e.value));
+            if (e.pigment) {
+                writePigmentObject(j, *e.pigment);
+            } else {
+                const Colour& c = e.colour;
+                j.value(c.red), j.value(c.green), j.value(c.blue), j.value(c.filter), j.value(c.transmit);
+            }
+            j.end(']');
+        }
+        j.end(']');
     } else {
         j.field("type", std::string("checker"));
         j.key("colors");
@@ -135,6 +153,11 @@ void writePigment(Json& j, const Pigment& p) {
     }
     j.matrix("transform", p.transform.matrix);
     j.end('}');
+}
+
+void writePigment(Json& j, const Pigment& p) {
+    j.key("pigment");
+    writePigmentObject(j, p);
 }
 
 void writeFinish(Json& j, const Finish& f) {

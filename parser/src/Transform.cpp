@@ -77,9 +77,12 @@ Vec3 Transform::point(const Vec3& p) const {
 Vec3 Transform::vector(const Vec3& v) const { return matrix.block<3, 3>(0, 0) * v; }
 
 bool Pigment::hasTransparency() const {
-    if (kind == Kind::Solid) return colour.filter != 0.0 || colour.transmit != 0.0;
-    return checker[0].filter != 0.0 || checker[0].transmit != 0.0 || checker[1].filter != 0.0 ||
-           checker[1].transmit != 0.0;
+    auto clear = [](const Colour& c) { return c.filter != 0.0 || c.transmit != 0.0; };
+    if (kind == Kind::Solid) return clear(colour);
+    if (map.empty()) return clear(checker[0]) || clear(checker[1]);
+    for (const BlendEntry& e : map)
+        if (e.pigment ? e.pigment->hasTransparency() : clear(e.colour)) return true;
+    return false;
 }
 
 const char* keywordOf(ObjectKind kind) {

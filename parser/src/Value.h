@@ -50,6 +50,14 @@ using FinishItem = Item<Finish>;
 using InteriorItem = Item<Interior>;
 using TextureItem = Item<Texture>;
 
+// A colour_map or pigment_map while the scene is parsed (declarable).
+struct BlendMap {
+    std::vector<BlendEntry> entries;
+    bool pigments = false;
+};
+using BlendMapItem = Item<BlendMap>;
+using SkySphereItem = Item<SkySphere>;
+
 struct MaterialItem {
     std::shared_ptr<const TextureItem> texture;
     std::shared_ptr<const InteriorItem> interior;
@@ -98,7 +106,8 @@ using Value = std::variant<std::monostate, Numeric, std::string, std::shared_ptr
                            std::shared_ptr<const InteriorItem>, std::shared_ptr<const MaterialItem>,
                            std::shared_ptr<const Camera>, std::shared_ptr<const LightItem>,
                            std::shared_ptr<const Transform>, std::shared_ptr<const FunctionDef>,
-                           std::shared_ptr<const MacroDef>, std::shared_ptr<const Unsupported>>;
+                           std::shared_ptr<const MacroDef>, std::shared_ptr<const Unsupported>,
+                           std::shared_ptr<const BlendMapItem>, std::shared_ptr<const SkySphereItem>>;
 
 struct ArrayValue {
     std::vector<int> dims;

@@ -3,6 +3,7 @@
 // brilliance, phong, specular, metallic; point, spot and parallel lights with fade; shadows
 // through filter/transmit; reflection (plain, falloff, fresnel, metallic, exponent,
 // conserve_energy); refraction with the interior stack, total internal reflection and fade.
+#include "Pattern.h"
 #include "SceneGeometry.h"
 #include "ShadingBound.h"
 
@@ -93,7 +94,10 @@ public:
 
     // The colour a ray that meets nothing brings back (the scene's background), by its direction
     // so that a direction-dependent sky is evaluated exactly for every ray in both modes.
-    Rgb background(const Vec3& /*direction*/) const { return background_; }
+    Rgb background(const Vec3& direction) const {
+        const auto& sky = scene_.settings.skySphere;
+        return sky ? patterns::skyColour(*sky, direction, background_, effectiveVersion_ < 3.7) : background_;
+    }
     double effectiveVersion() const { return effectiveVersion_; }
 
     // Attenuates `colour` by the objects between point and the light; false when fully blocked.
@@ -130,7 +134,7 @@ double lightAttenuation(const LightSource& light, double cosSpot, double distanc
 // POV-Ray's empirical metallic term for a cosine, and the light colour it tints.
 double metallicF(double cosine);
 
-// The pigment's colour at a world point (solid colour or checker).
+// The pigment's colour at a world point (solid colour or a pattern, Pattern.h).
 Colour pigmentAt(const Pigment& pigment, const Vec3& point);
 
 } // namespace pencil::exact

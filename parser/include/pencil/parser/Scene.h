@@ -48,13 +48,60 @@ struct Transform {
     bool isIdentity() const { return matrix.isIdentity(0); }
 };
 
+struct Pigment;
+
+// One entry of a colour_map or pigment_map, or of the colour list of checker, brick and
+// hexagon (values 0, 1, 2). POV-Ray keeps the value as a 32-bit float.
+struct BlendEntry {
+    float value = 0.0f;
+    Colour colour;                          // a colour_map entry
+    std::shared_ptr<const Pigment> pigment; // a pigment_map entry (or a listed pigment)
+};
+
+// The classic turbulence of a pattern (turbulence, octaves, omega, lambda): POV-Ray keeps it
+// last in the pattern's warp chain, so it acts in pattern space after every transform.
+struct Turbulence {
+    Vec3 amount = Vec3::Zero();
+    int octaves = 6;
+    double omega = 0.5, lambda = 2.0;
+};
+
 struct Pigment {
-    enum class Kind { Solid, Checker };
+    enum class Kind {
+        Solid, Checker, Brick, Hexagon, Gradient, Wood, Marble, Onion, Radial, Leopard, Agate, Bozo,
+        Spotted, Granite, Crackle
+    };
+    enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
     Kind kind = Kind::Solid;
     Colour colour;                                  // Solid
     Colour checker[2] = {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}}; // Checker: POV-Ray's blue, green
     Transform transform;                            // pattern space -> world space
+    // Patterns: the colour or pigment map (the pattern's default map when none is given;
+    // checker, brick and hexagon: their listed items at values 0, 1, 2). Empty for a checker
+    // built from the two colours above alone.
+    std::vector<BlendEntry> map;
+    bool pigmentMap = false; // entries hold pigments (evaluated at the warped point)
+    Wave wave = Wave::Ramp;
+    double frequency = 1.0, phase = 0.0, exponent = 1.0;
+    std::optional<Turbulence> turbulence;
+    int noiseGenerator = 2;                         // 1, 2 or 3
+    Vec3 gradient = Vec3::UnitX();                  // normalised
+    double agateTurbulence = 1.0;
+    Vec3 brickSize = Vec3(8.0, 3.0, 4.5);
+    double mortar = 0.5 - 2e-10;                    // as POV-Ray stores it: mortar - 2 EPSILON
+    // crackle
+    Vec3 crackleForm = Vec3(-1.0, 1.0, 0.0);
+    double crackleMetric = 2.0, crackleOffset = 0.0;
+    bool crackleSolid = false;
     bool hasTransparency() const;
+};
+
+// sky_sphere { pigment {...} ... emission transforms }: the pigments are evaluated at the ray
+// direction (moved by the inverse transform as a point), the last one nearest the eye.
+struct SkySphere {
+    std::vector<Pigment> pigments;
+    Rgb emission = Rgb::Ones();
+    Transform transform;
 };
 
 struct Finish {
@@ -169,6 +216,9 @@ struct Settings {
     double adcBailout = 1.0 / 255.0;
     Rgb ambientLight = Rgb::Ones();
     Colour background;
+    std::optional<SkySphere> skySphere;
+    // global_settings { noise_generator }; pigments without their own take it when parsed.
+    int noiseGenerator = 2;
 };
 
 struct Scene {

@@ -1,0 +1,222 @@
+// Pattern pigments and the sky_sphere, re-derived from POV-Ray 3.7 (see Pattern.h). Each
+// pattern cites what POV-Ray computes; the noise patterns use Noise.cpp.
+#include "Pattern.h"
+
+#include "Noise.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pencil::patterns {
+
+namespace {
+
+constexpr double kEpsilon = 1e-10;
+constexpr double kPi = 3.1415926535897932384626;
+constexpr double kTwoPi = 6.283185307179586476925286766560;
+
+using K = Pigment::Kind;
+
+// brick: mortar layers between bricks of brick_size, every other row offset by half a brick.
+double brick(const Pigment& pg, const Vec3& p) {
+    const double fudge = kEpsilon + pg.mortar;
+    const double x = p.x() + fudge, y = p.y() + fudge, z = p.z() + fudge;
+    const Vec3& size = pg.brickSize;
+    // The fraction of v as POV-Ray takes it: v - (int)v, moved into [0, 1).
+    auto fraction = [](double v) {
+        v -= static_cast<double>(static_cast<int>(v));
+        return v < 0.0 ? v + 1.0 : v;
+    };
+    if (fraction(y / size.y()) <= pg.mortar / size.y()) return 0.0;
+    const double row = fraction((y / size.y()) * 0.5); // <= 0.5: odd rows
+    const double mx = pg.mortar / size.x(), mz = pg.mortar / size.z();
+    if (fraction(x / size.x()) <= mx && row <= 0.5) return 0.0;
+    if (fraction(x / size.x() + 0.5) <= mx && row > 0.5) return 0.0;
+    if (fraction(z / size.z()) <= mz && row > 0.5) return 0.0;
+    if (fraction(z / size.z() + 0.5) <= mz && row <= 0.5) return 0.0;
+    return 1.0;
+}
+
+// hexagon: three colours of hexagons in the x-z plane, on a 6 x 6 grid of half-triangle blocks.
+double hexagon(const Vec3& p) {
+    constexpr double xfactor = 0.5, zfactor = 0.866025404;
+    double x = std::abs(p.x());
+    double z = p.z() < 0.0 ? 5.196152424 - std::abs(p.z()) : p.z(); // no mirror across the x axis
+    double xs = x / xfactor, zs = z / zfactor;
+    xs -= std::floor(xs / 6.0) * 6.0;
+    zs -= std::floor(zs / 6.0) * 6.0;
+    const int xm = static_cast<int>(std::floor(xs)) % 6, zm = static_cast<int>(std::floor(zs)) % 6;
+    double value = 0.0;
+    switch (xm) {
+    case 0:
+    case 5: value = (zm == 0 || zm == 5) ? 0 : (zm <= 2 ? 1 : 2); break;
+    case 2:
+    case 3: value = zm <= 1 ? 2 : (zm <= 3 ? 0 : 1); break;
+    default: { // 1, 4: blocks split by a diagonal edge
+        double xl = xs - xm, zl = zs - zm;
+        if ((xm + zm) % 2 == 1) xl = 1.0 - xl;
+        if (xl == 0.0) xl = 0.0001;
+        const bool below = zl / xl < 1.0;
+        const int r = zm % 3; // 0: zm 0 or 3, 1: zm 1 or 4, 2: zm 2 or 5
+        if (below) value = r == 0 ? 0 : (r == 2 ? 1 : 2);
+        else value = r == 0 ? 2 : (r == 2 ? 0 : 1);
+        break;
+    }
+    }
+    return std::fmod(value, 3.0);
+}
+
+double granite(const Vec3& p, int generator) {
+    double sum = 0.0, freq = 1.0;
+    const Vec3 q = p * 4.0;
+    for (int i = 0; i < 6; freq *= 2.0, ++i) {
+        double t;
+        if (generator == 1) {
+            t = std::abs(0.5 - noise(q * freq, generator));
+        } else {
+            t = std::abs(1.0 - 2.0 * noise(q * freq, generator));
+            if (t > 0.5) t = 0.5;
+        }
+        sum += t / freq;
+    }
+    return sum;
+}
+
+double rawPattern(const Pigment& pg, const Vec3& p) {
+    switch (pg.kind) {
+    case K::Solid: return 0.0;
+    case K::Checker: {
+        long sum = static_cast<long>(std::floor(p.x() + kEpsilon)) + static_cast<long>(std::floor(p.y() + kEpsilon)) +
+                   static_cast<long>(std::floor(p.z() + kEpsilon));
+        return (sum & 1) ? 1.0 : 0.0;
+    }
+    case K::Brick: return brick(pg, p);
+    case K::Hexagon: return hexagon(p);
+    case K::Gradient: {
+        double r = p.dot(pg.gradient);
+        return r > 1.0 ? std::fmod(r, 1.0) : r;
+    }
+    case K::Wood: {
+        // rings around the z axis, their radius disturbed by the turbulence
+        Vec3 q(p.x(), p.y(), 0.0);
+        if (pg.turbulence) {
+            const Vec3 t = dturbulence(p, *pg.turbulence);
+            q.x() += cycloidal((p.x() + t.x()) * pg.turbulence->amount.x());
+            q.y() += cycloidal((p.y() + t.y()) * pg.turbulence->amount.y());
+        }
+        return q.norm();
+    }
+    case K::Marble: {
+        double t = pg.turbulence ? pg.turbulence->amount.x() * turbulence(p, *pg.turbulence, pg.noiseGenerator) : 0.0;
+        return p.x() + t;
+    }
+    case K::Onion: return std::fmod(std::sqrt(p.x() * p.x() + p.y() * p.y() + p.z() * p.z()), 1.0);
+    case K::Radial:
+        if (std::abs(p.x()) < 0.001 && std::abs(p.z()) < 0.001) return 0.25;
+        return 0.25 + (std::atan2(p.x(), p.z()) + kPi) / kTwoPi;
+    case K::Leopard: {
+        double s = (std::sin(p.x()) + std::sin(p.y()) + std::sin(p.z())) / 3.0;
+        return s * s;
+    }
+    case K::Agate: {
+        static const Turbulence kDefault;
+        const Turbulence& turb = pg.turbulence ? *pg.turbulence : kDefault;
+        double t = pg.agateTurbulence * turbulence(p, turb, pg.noiseGenerator);
+        double v = 0.5 * (cycloidal(1.3 * t + 1.1 * p.z()) + 1.0);
+        if (v < 0.0) return 0.0;
+        return std::pow(std::min(1.0, v), 0.77);
+    }
+    case K::Bozo:
+    case K::Spotted: return noise(p, pg.noiseGenerator);
+    case K::Granite: return granite(p, pg.noiseGenerator);
+    case K::Crackle: return 0.0; // refused by the parser
+    }
+    return 0.0;
+}
+
+// Warp_EPoint: the inverse transform, then the classic turbulence (which marble and wood
+// apply inside their own pattern instead).
+Vec3 warp(const Pigment& pg, const Vec3& point) {
+    const auto& inv = pg.transform.inverse;
+    Vec3 p = inv.block<3, 3>(0, 0) * point + inv.block<3, 1>(0, 3);
+    if (pg.turbulence && pg.kind != K::Marble && pg.kind != K::Wood && !pg.turbulence->amount.isZero(0)) {
+        const Vec3 t = dturbulence(p, *pg.turbulence);
+        p += t.cwiseProduct(pg.turbulence->amount);
+    }
+    return p;
+}
+
+Colour mix(const Colour& a, const Colour& b, double f) {
+    return Colour{a.red + f * (b.red - a.red), a.green + f * (b.green - a.green), a.blue + f * (b.blue - a.blue),
+                  a.filter + f * (b.filter - a.filter), a.transmit + f * (b.transmit - a.transmit)};
+}
+
+} // namespace
+
+double patternValue(const Pigment& pg, const Vec3& p) {
+    double value = rawPattern(pg, p);
+    if (pg.frequency != 0.0) value = std::fmod(value * pg.frequency + pg.phase, 1.00001);
+    if (value < 0.0) value -= std::floor(value);
+    switch (pg.wave) {
+    case Pigment::Wave::Ramp: break;
+    case Pigment::Wave::Sine: value = (1.0 + cycloidal(value)) * 0.5; break;
+    case Pigment::Wave::Triangle: value = triangleWave(value); break;
+    case Pigment::Wave::Scallop: value = std::abs(cycloidal(value * 0.5)); break;
+    case Pigment::Wave::Cubic: value = value * value * (-2.0 * value + 3.0); break;
+    case Pigment::Wave::Poly: value = std::pow(value, pg.exponent); break;
+    }
+    return value;
+}
+
+Colour pigmentColour(const Pigment& pg, const Vec3& point) {
+    if (pg.kind == K::Solid) return pg.colour;
+    const Vec3 p = warp(pg, point);
+    if (pg.map.empty()) return pg.checker[patternValue(pg, p) != 0.0 ? 1 : 0];
+    const double value = patternValue(pg, p);
+    // Search_Blend_Map: the first entry at or above the value, and the one before it.
+    const BlendEntry* first = pg.map.data();
+    const BlendEntry* last = first + pg.map.size() - 1;
+    const BlendEntry *prev, *cur;
+    if (value >= last->value) {
+        prev = cur = last;
+    } else {
+        prev = cur = first;
+        while (value > cur->value) prev = cur++;
+    }
+    if (value == cur->value) prev = cur;
+    auto colourOf = [&](const BlendEntry& e) { return e.pigment ? pigmentColour(*e.pigment, p) : e.colour; };
+    const Colour c = colourOf(*cur);
+    if (prev == cur) return c;
+    const double f = (value - prev->value) / (static_cast<double>(cur->value) - prev->value);
+    return mix(colourOf(*prev), c, f);
+}
+
+Rgb skyColour(const SkySphere& sky, const Vec3& direction, const Rgb& background, bool legacy) {
+    const auto& inv = sky.transform.inverse;
+    const Vec3 p = inv.block<3, 3>(0, 0) * direction + inv.block<3, 1>(0, 3);
+    Rgb col = Rgb::Zero();
+    if (legacy) {
+        // 3.6: filter and transmit multiply through the layers, the background shows through both.
+        Colour through{1, 1, 1, 1, 1};
+        double trans = 1.0;
+        for (auto it = sky.pigments.rbegin(); it != sky.pigments.rend(); ++it) {
+            const Colour c = pigmentColour(*it, p);
+            col += c.rgb() * (trans * (1.0 - c.filter - c.transmit));
+            through = Colour{through.red * c.red, through.green * c.green, through.blue * c.blue,
+                             through.filter * c.filter, through.transmit * c.transmit};
+            trans = std::abs(through.filter) + std::abs(through.transmit);
+        }
+        col *= sky.emission;
+        return col + background * (through.rgb() * through.filter + through.transmit);
+    }
+    // 3.7: each layer as a layered texture, the background a last opaque layer.
+    Rgb filter = Rgb::Ones();
+    for (auto it = sky.pigments.rbegin(); it != sky.pigments.rend(); ++it) {
+        const Colour c = pigmentColour(*it, p);
+        col += c.rgb() * (1.0 - c.filter - c.transmit) * filter * sky.emission;
+        filter *= c.rgb() * c.filter + c.transmit;
+    }
+    return col + background * filter;
+}
+
+} // namespace pencil::patterns
