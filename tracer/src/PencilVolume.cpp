@@ -14,8 +14,9 @@ constexpr double kMargin = 1e-9;
 
 bool RayCone::mayMeetBall(const Vec3& c, double r) const {
     if (!std::isfinite(r)) return true;
-    r += kMargin * (r + (c - apex).norm());
     Vec3 v = c - apex;
+    // The margin scales with |v|, bounded above by its 1-norm (one square root less per test).
+    r += kMargin * (r + v.cwiseAbs().sum());
     double z = v.dot(axis);
     if (z + r < start || z - r > length) return false;
     double perp = (v - z * axis).norm();
@@ -38,6 +39,37 @@ bool RayCone::mayMeetUnbounded(const Primitive& p) const {
     double lo = std::min(f0 - s0, f1 - s1), hi = std::max(f0 + s0, f1 + s1);
     double m = kMargin * (std::abs(fa) + std::abs(f1) + s1 + 1.0);
     return lo <= m && hi >= -m;
+}
+
+namespace {
+
+// The box of a disk (centre, unit normal, radius): along each axis it reaches radius times the
+// sine of the angle between that axis and the normal.
+Aabb diskBox(const Vec3& centre, const Vec3& normal, double radius) {
+    Vec3 reach = (Vec3::Ones() - normal.cwiseProduct(normal)).cwiseMax(0.0).cwiseSqrt() * radius;
+    return Aabb{centre - reach, centre + reach};
+}
+
+Aabb padded(Aabb b, double size) {
+    Vec3 pad = Vec3::Constant(kMargin * (size + b.min.cwiseAbs().maxCoeff() + b.max.cwiseAbs().maxCoeff() + 1.0));
+    b.min -= pad;
+    b.max += pad;
+    return b;
+}
+
+} // namespace
+
+Aabb RayCone::bounds() const {
+    double tanA = sinHalfAngle / cosHalfAngle;
+    Aabb near = diskBox(apex + start * axis, axis, start * tanA);
+    Aabb far = diskBox(apex + length * axis, axis, length * tanA);
+    return padded(Aabb{near.min.cwiseMin(far.min), near.max.cwiseMax(far.max)}, length * (1.0 + tanA));
+}
+
+Aabb ShadowCapsule::bounds() const {
+    Vec3 end = start + length * direction;
+    Aabb b{start.cwiseMin(end) - Vec3::Constant(radius), start.cwiseMax(end) + Vec3::Constant(radius)};
+    return padded(b, length + radius);
 }
 
 bool coneOfRays(const std::vector<Ray>& rays, RayCone& cone) {

@@ -26,6 +26,9 @@ struct RayCone {
     bool mayMeetBall(const Vec3& centre, double radius) const;
     // Planes are tested exactly; other unbounded objects always may meet.
     bool mayMeetUnbounded(const Primitive& p) const;
+    // A box holding the truncated cone (the hull of its end disks), padded for rounding: a box
+    // apart from it cannot meet the cone.
+    Aabb bounds() const;
 };
 
 // A cone holding every ray of a set from its origin on: apex behind the origins so that the
@@ -47,6 +50,7 @@ struct ShadowCapsule {
 
     bool mayMeetBall(const Vec3& centre, double radius) const;
     bool mayMeetUnbounded(const Primitive& p) const;
+    Aabb bounds() const;
 };
 
 // A volume's test against a box, through the box's bounding ball (the volumes' tests are exact
@@ -59,7 +63,8 @@ bool mayMeetBox(const Volume& v, const Aabb& box) {
 // A volume's test against a bounded top-level object: its own sphere where it is one, else
 // its bounding box.
 template <class Volume>
-bool mayMeetObject(const Volume& v, const Primitive& p) {
+bool mayMeetObject(const Volume& v, const Aabb& volumeBounds, const Primitive& p) {
+    if (!volumeBounds.overlaps(p.bounds)) return false;
     if (p.kind == exact::PrimitiveKind::Sphere && p.clips.empty()) return v.mayMeetBall(p.centre, p.radius * (1 + 1e-9));
     return mayMeetBox(v, p.bounds);
 }

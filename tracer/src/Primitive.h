@@ -28,6 +28,10 @@ struct Ray {
 struct Aabb {
     Vec3 min = Vec3::Constant(-kBoundHuge), max = Vec3::Constant(kBoundHuge);
     bool infinite() const { return (max - min).maxCoeff() >= kBoundHuge; }
+    // Boxes that overlap or touch (an unbounded box overlaps every box).
+    bool overlaps(const Aabb& o) const {
+        return (min.array() <= o.max.array()).all() && (o.min.array() <= max.array()).all();
+    }
     // Slab test; inline because the BVH traversal calls it for every node it visits.
     bool hit(const Vec3& origin, const Vec3& invDir, double tMax) const {
         double t0 = 0.0, t1 = tMax;

@@ -188,6 +188,8 @@ int SceneGeometry::buildBvh(int first, int count) {
     Aabb box = ordered_[first]->bounds;
     for (int i = first + 1; i < first + count; ++i) box = uniteBoxes(box, ordered_[i]->bounds);
     nodes_[index].box = box;
+    nodes_[index].ballCentre = 0.5 * (box.min + box.max);
+    nodes_[index].ballRadius = 0.5 * (box.max - box.min).norm();
     if (count <= 2) {
         nodes_[index].first = first;
         nodes_[index].count = count;

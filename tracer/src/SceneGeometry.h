@@ -38,8 +38,8 @@ public:
     // Every top-level object whose bounds may meet `volume` (a conservative test), appended to
     // `out`; objects with no_shadow are left out for shadow volumes. Returns false, with `out`
     // incomplete, as soon as more than `limit` were found.
-    // (Volume provides mayMeetBall(centre, radius) and mayMeetUnbounded(primitive);
-    // mayMeetBox and mayMeetObject are found by argument-dependent lookup.)
+    // (Volume provides mayMeetBall(centre, radius), mayMeetUnbounded(primitive) and bounds();
+    // mayMeetObject is found by argument-dependent lookup.)
     template <class Volume>
     bool objectsMeeting(const Volume& volume, bool shadowRay, std::size_t limit, std::vector<const Primitive*>& out) const;
 
@@ -49,6 +49,8 @@ private:
         int left = -1, right = -1; // children, or -1 for a leaf
         int first = 0, count = 0;  // leaf: range in ordered_
         int axis = 0;              // inner node: the split axis (left holds the lower centres)
+        Vec3 ballCentre = Vec3::Zero(); // the box's bounding ball, for the pencil volumes' tests
+        double ballRadius = 0;
     };
     const Primitive* build(const Object& object, bool invert);
     int buildBvh(int first, int count);
@@ -74,16 +76,17 @@ bool SceneGeometry::objectsMeeting(const Volume& volume, bool shadowRay, std::si
             if (out.size() > limit) return false;
         }
     if (nodes_.empty()) return true;
+    const Aabb bounds = volume.bounds();
     int stack[128];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const Node& n = nodes_[stack[--top]];
-        if (!mayMeetBox(volume, n.box)) continue;
+        if (!bounds.overlaps(n.box) || !volume.mayMeetBall(n.ballCentre, n.ballRadius)) continue;
         if (n.left < 0) {
             for (int i = n.first; i < n.first + n.count; ++i) {
                 const Primitive* p = ordered_[i];
-                if ((shadowRay && p->noShadow) || !mayMeetObject(volume, *p)) continue;
+                if ((shadowRay && p->noShadow) || !mayMeetObject(volume, bounds, *p)) continue;
                 out.push_back(p);
                 if (out.size() > limit) return false;
             }
