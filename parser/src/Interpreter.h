@@ -81,7 +81,7 @@ public:
     bool parsePatternItem(const Token& t, PigmentItem& p); // a pattern keyword or modifier
     void finishPigment(Pigment& p);                         // POV-Ray's default map (Post_Pigment)
     std::shared_ptr<const BlendMapItem> parseColourMap(const Token& kw);
-    std::shared_ptr<const BlendMapItem> parsePigmentMap(const Token& kw);
+    std::shared_ptr<const BlendMapItem> parsePigmentMap(const Token& kw, bool average = false);
     std::shared_ptr<const SkySphereItem> parseSkySphereItem(const Token& kw);
     void parseSkySphere(const Token& kw);                   // the scene's sky_sphere
     std::shared_ptr<const FinishItem> parseFinish(const Token& kw);

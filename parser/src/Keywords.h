@@ -51,7 +51,8 @@ namespace pencil::sdl {
     X(onion) X(radial) X(spotted) X(wood) X(color_map) X(colour_map) X(pigment_map) X(turbulence)      \
     X(octaves) X(omega) X(lambda) X(frequency) X(phase) X(ramp_wave) X(triangle_wave) X(sine_wave)     \
     X(scallop_wave) X(cubic_wave) X(poly_wave) X(agate_turb) X(brick_size) X(mortar) X(form)           \
-    X(metric) X(offset) X(solid) X(sky_sphere)
+    X(metric) X(offset) X(solid) X(wrinkles) X(dents) X(bumps) X(planar) X(spherical) X(cylindrical)    \
+    X(boxed) X(average) X(sky_sphere)
 
 enum Keyword : std::uint16_t {
 #define PENCIL_KEYWORD_ENUM(name) kw_##name,

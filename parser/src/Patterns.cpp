@@ -107,6 +107,8 @@ void Interpreter::parsePigmentBody(const Token& kw, const Token& open, Punct clo
         }
         unexpected(t, "a colour, a pattern, a pattern modifier, a transform or '}' in the pigment");
     }
+    if (item.value.kind == Pigment::Kind::Average && item.value.map.empty())
+        error(kw, "an average pigment needs a pigment_map");
     finishPigment(item.value);
 }
 
@@ -203,6 +205,14 @@ bool Interpreter::parsePatternItem(const Token& t, PigmentItem& item) {
         p.gradient = g.norm() > 0.0 ? Vec3(g / g.norm()) : g;
         return true;
     }
+    case kw_wrinkles: setKind(K::Wrinkles); return true;
+    case kw_dents: setKind(K::Dents); return true;
+    case kw_bumps: setKind(K::Bumps); return true;
+    case kw_planar: setKind(K::Planar); return true;
+    case kw_spherical: setKind(K::Spherical); return true;
+    case kw_cylindrical: setKind(K::Cylindrical); return true;
+    case kw_boxed: setKind(K::Boxed); return true;
+    case kw_average: setKind(K::Average); return true;
     case kw_crackle:
         setKind(K::Crackle);
         record(item.unsupported, *this, t, "crackle");
@@ -223,7 +233,7 @@ bool Interpreter::parsePatternItem(const Token& t, PigmentItem& item) {
     case kw_pigment_map: {
         if (p.kind == K::Checker || p.kind == K::Brick || p.kind == K::Hexagon)
             error(t, "cannot use pigment_map with this pattern type");
-        auto m = parsePigmentMap(t);
+        auto m = parsePigmentMap(t, p.kind == K::Average);
         item.unsupported.insert(item.unsupported.end(), m->unsupported.begin(), m->unsupported.end());
         p.map = m->value.entries;
         p.pigmentMap = true;
@@ -356,7 +366,7 @@ std::shared_ptr<const BlendMapItem> Interpreter::parseColourMap(const Token& kw)
     return m;
 }
 
-std::shared_ptr<const BlendMapItem> Interpreter::parsePigmentMap(const Token& kw) {
+std::shared_ptr<const BlendMapItem> Interpreter::parsePigmentMap(const Token& kw, bool average) {
     Token lb = expect(Punct::LBrace, "after", kw);
     auto m = std::make_shared<BlendMapItem>();
     m->value.pigments = true;
@@ -377,7 +387,10 @@ std::shared_ptr<const BlendMapItem> Interpreter::parsePigmentMap(const Token& kw
         if (!t.is(Punct::LBracket)) unexpected(t, "'[' (a pigment_map entry) or '}'");
         if (m->value.entries.size() >= 256) error(t, "too many entries in the pigment_map (the maximum is 256)");
         BlendEntry e;
-        e.value = static_cast<float>(parseFloat());
+        // average's entries may leave out the weight (1)
+        e.value = !average || (startsNumericValue(*this, lookahead()) && !isColourKeyword(lookahead()))
+                      ? static_cast<float>(parseFloat())
+                      : 1.0f;
         accept(Punct::Comma);
         // The entry is a pigment body (Parse_Pigment) closed by ']'.
         PigmentItem sub;

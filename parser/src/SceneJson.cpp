@@ -124,7 +124,9 @@ void writePigmentObject(Json& j, const Pigment& p) {
     } else if (p.kind != Pigment::Kind::Checker || !p.map.empty()) {
         static const char* const kNames[] = {"solid",  "checker", "brick",  "hexagon", "gradient",
                                              "wood",   "marble",  "onion",  "radial",  "leopard",
-                                             "agate",  "bozo",    "spotted", "granite", "crackle"};
+                                             "agate",  "bozo",    "spotted", "granite", "crackle",
+                                             "wrinkles", "dents", "bumps", "planar", "spherical",
+                                             "cylindrical", "boxed", "average"};
         j.field("type", std::string(kNames[static_cast<int>(p.kind)]));
         j.key(p.pigmentMap ? "pigment_map" : "color_map");
         j.begin('[');

@@ -82,6 +82,24 @@ double granite(const Vec3& p, int generator) {
     return sum;
 }
 
+// wrinkles: nine octaves of noise, each clamped (for generators 2 and 3) before it is summed.
+double wrinkles(const Vec3& p, int generator) {
+    auto octave = [&](const Vec3& q) {
+        return generator > 1 ? std::clamp(noise(q, generator) * 2.0 - 0.5, 0.0, 1.0) : noise(q, generator);
+    };
+    double lambda = 2.0, omega = 0.5;
+    double value = octave(p);
+    for (int i = 1; i < 10; ++i) {
+        value += omega * octave(p * lambda);
+        lambda *= 2.0;
+        omega *= 0.5;
+    }
+    return value / 2.0;
+}
+
+// CLIP_DENSITY: 1 at the centre falling to 0 at distance 1, 0 beyond (1 for negative values).
+double clipDensity(double r) { return r < 0.0 ? 1.0 : (r > 1.0 ? 0.0 : 1.0 - r); }
+
 double rawPattern(const Pigment& pg, const Vec3& p) {
     switch (pg.kind) {
     case K::Solid: return 0.0;
@@ -130,6 +148,17 @@ double rawPattern(const Pigment& pg, const Vec3& p) {
     case K::Spotted: return noise(p, pg.noiseGenerator);
     case K::Granite: return granite(p, pg.noiseGenerator);
     case K::Crackle: return 0.0; // refused by the parser
+    case K::Wrinkles: return wrinkles(p, pg.noiseGenerator);
+    case K::Dents: {
+        double n = noise(p, pg.noiseGenerator);
+        return n * n * n;
+    }
+    case K::Bumps: return noise(p, pg.noiseGenerator);
+    case K::Planar: return clipDensity(std::abs(p.y()));
+    case K::Spherical: return clipDensity(p.norm());
+    case K::Cylindrical: return clipDensity(std::sqrt(p.x() * p.x() + p.z() * p.z()));
+    case K::Boxed: return clipDensity(std::max(std::abs(p.x()), std::max(std::abs(p.y()), std::abs(p.z()))));
+    case K::Average: return 0.0; // not a pattern: averaged in pigmentColour
     }
     return 0.0;
 }
@@ -171,6 +200,20 @@ double patternValue(const Pigment& pg, const Vec3& p) {
 Colour pigmentColour(const Pigment& pg, const Vec3& point) {
     if (pg.kind == K::Solid) return pg.colour;
     const Vec3 p = warp(pg, point);
+    if (pg.kind == K::Average) {
+        // Do_Average_Pigments: the entries' colours weighted by their values (summed as floats)
+        Colour sum{};
+        float total = 0.0f;
+        for (const BlendEntry& e : pg.map) {
+            const Colour c = e.pigment ? pigmentColour(*e.pigment, p) : e.colour;
+            const double w = e.value;
+            sum = Colour{sum.red + c.red * w, sum.green + c.green * w, sum.blue + c.blue * w,
+                         sum.filter + c.filter * w, sum.transmit + c.transmit * w};
+            total += e.value;
+        }
+        const double t = total;
+        return Colour{sum.red / t, sum.green / t, sum.blue / t, sum.filter / t, sum.transmit / t};
+    }
     if (pg.map.empty()) return pg.checker[patternValue(pg, p) != 0.0 ? 1 : 0];
     const double value = patternValue(pg, p);
     // Search_Blend_Map: the first entry at or above the value, and the one before it.

@@ -69,7 +69,8 @@ struct Turbulence {
 struct Pigment {
     enum class Kind {
         Solid, Checker, Brick, Hexagon, Gradient, Wood, Marble, Onion, Radial, Leopard, Agate, Bozo,
-        Spotted, Granite, Crackle
+        Spotted, Granite, Crackle, Wrinkles, Dents, Bumps, Planar, Spherical, Cylindrical, Boxed,
+        Average // the pigment_map's pigments averaged with the entries' weights
     };
     enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
     Kind kind = Kind::Solid;
