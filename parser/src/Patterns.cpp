@@ -215,7 +215,10 @@ bool Interpreter::parsePatternItem(const Token& t, PigmentItem& item) {
     case kw_average: setKind(K::Average); return true;
     case kw_crackle:
         setKind(K::Crackle);
-        record(item.unsupported, *this, t, "crackle");
+        p.crackleForm = Vec3(-1.0, 1.0, 0.0);
+        p.crackleMetric = 2.0;
+        p.crackleOffset = 0.0;
+        p.crackleSolid = false;
         return true;
     default: break;
     }

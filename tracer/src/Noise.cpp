@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <random>
 #include <utility>
 
 namespace pencil::patterns {
@@ -70,6 +71,7 @@ struct Tables {
     std::array<double, 534> r{};       // RTable with its halves
     std::array<int, 2 * 2049> perm{};  // noise_generator 3
     std::array<Vec3, 2 * 2049> grad{};
+    std::array<double, 32768> rands{};  // patternRandom
 
     Tables() {
         for (int i = 0; i < 4096; ++i) hash[i] = static_cast<unsigned short>(i);
@@ -106,6 +108,9 @@ struct Tables {
             perm[n + i] = perm[i];
             grad[n + i] = grad[i];
         }
+        // boost's uniform_real over mt19937: (x - min) / (max - min + 1) * (1 - 0) + 0
+        std::mt19937 mt;
+        for (double& v : rands) v = static_cast<double>(mt()) / 4294967296.0;
     }
 };
 
@@ -266,6 +271,13 @@ Vec3 dturbulence(const Vec3& p, const Turbulence& turb) {
     }
     return result;
 }
+
+int hash3d(int a, int b, int c) {
+    const auto& h = tables().hash;
+    return h[h[h[a & 0xfff] ^ (b & 0xfff)] ^ (c & 0xfff)];
+}
+
+double patternRandom(std::size_t index) { return tables().rands[index % 32768]; }
 
 double cycloidal(double v) {
     if (v >= 0.0) return std::sin((v - std::floor(v)) * 50000.0 / 50000.0 * kTwoPi);

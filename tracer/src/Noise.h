@@ -4,6 +4,8 @@
 // rounding: the same lattice hash, the same table of random values, the same order of sums.
 #include "pencil/parser/Scene.h"
 
+#include <cstddef>
+
 namespace pencil::patterns {
 
 // Scalar noise in [0, 1] at p for noise_generator 1 (original), 2 (range-corrected) or 3
@@ -17,5 +19,10 @@ Vec3 dturbulence(const Vec3& p, const Turbulence& turb);
 // sin(2 pi v) as POV-Ray computes it (through the fraction of v), and its triangle wave.
 double cycloidal(double v);
 double triangleWave(double v);
+// The lattice hash of three integers (their low 12 bits), as POV-Ray's Hash3d.
+int hash3d(int a, int b, int c);
+// POV-Ray's table of 32768 uniform random numbers in [0, 1) for patterns (crackle's cell
+// points): the first outputs of a default-seeded mt19937, each divided by 2^32.
+double patternRandom(std::size_t index);
 
 } // namespace pencil::patterns

@@ -97,6 +97,72 @@ double wrinkles(const Vec3& p, int generator) {
     return value / 2.0;
 }
 
+// The cells crackle searches around a point's unit cube: offsets -2..2 with at most one of
+// them +-2 (81 cubes), in POV-Ray's order.
+struct CrackleCubes {
+    int offsets[81][3];
+    CrackleCubes() {
+        int n = 0;
+        for (int x = -2; x <= 2; ++x)
+            for (int y = -2; y <= 2; ++y)
+                for (int z = -2; z <= 2; ++z)
+                    if ((std::abs(x) == 2) + (std::abs(y) == 2) + (std::abs(z) == 2) <= 1) {
+                        offsets[n][0] = x, offsets[n][1] = y, offsets[n][2] = z;
+                        ++n;
+                    }
+    }
+};
+
+// crackle: one random point per unit cube (IntPickInCube); the value combines the distances
+// to the nearest three points by `form` in the given metric, or (solid) is the noise at the
+// nearest point.
+double crackle(const Pigment& pg, const Vec3& p) {
+    static const CrackleCubes cubes;
+    const double metric = pg.crackleMetric;
+    const bool square = metric == 2, unity = metric == 1;
+    const int fx = static_cast<int>(std::floor(p.x() - kEpsilon)), fy = static_cast<int>(std::floor(p.y() - kEpsilon)),
+              fz = static_cast<int>(std::floor(p.z() - kEpsilon));
+    Vec3 points[81];
+    for (int i = 0; i < 81; ++i) {
+        const int cx = fx + cubes.offsets[i][0], cy = fy + cubes.offsets[i][1], cz = fz + cubes.offsets[i][2];
+        const std::size_t seed = static_cast<std::size_t>(hash3d(cx & 0xFFF, cy & 0xFFF, cz & 0xFFF));
+        points[i] = Vec3(cx + patternRandom(seed), cy + patternRandom(seed + 1), cz + patternRandom(seed + 2));
+    }
+    auto distance = [&](const Vec3& q) {
+        const Vec3 d = q - p;
+        if (square) return d.x() * d.x() + d.y() * d.y() + d.z() * d.z();
+        if (unity) return std::abs(d.x()) + std::abs(d.y()) + std::abs(d.z());
+        return std::pow(std::abs(d.x()), metric) + std::pow(std::abs(d.y()), metric) + std::pow(std::abs(d.z()), metric);
+    };
+    double m1 = distance(points[0]), m2 = distance(points[1]), m3 = distance(points[2]);
+    int nearest = 0;
+    if (m2 < m1) std::swap(m1, m2), nearest = 1;
+    if (m3 < m1) std::swap(m1, m3), nearest = 2;
+    if (m3 < m2) std::swap(m2, m3);
+    for (int i = 3; i < 81; ++i) {
+        const double s = distance(points[i]);
+        if (s < m1) {
+            m3 = m2, m2 = m1, m1 = s;
+            nearest = i;
+        } else if (s < m2) {
+            m3 = m2, m2 = s;
+        } else if (s < m3) {
+            m3 = s;
+        }
+    }
+    if (const double o = pg.crackleOffset; o != 0.0) {
+        const double add = square ? o * o : unity ? o : std::pow(o, metric);
+        m1 += add, m2 += add, m3 += add;
+    }
+    const Vec3& f = pg.crackleForm;
+    double t;
+    if (pg.crackleSolid) t = noise(points[nearest], pg.noiseGenerator);
+    else if (square) t = f.x() * std::sqrt(m1) + f.y() * std::sqrt(m2) + f.z() * std::sqrt(m3);
+    else if (unity) t = f.x() * m1 + f.y() * m2 + f.z() * m3;
+    else t = f.x() * std::pow(m1, 1.0 / metric) + f.y() * std::pow(m2, 1.0 / metric) + f.z() * std::pow(m3, 1.0 / metric);
+    return std::max(std::min(t, 1.0), 0.0);
+}
+
 // CLIP_DENSITY: 1 at the centre falling to 0 at distance 1, 0 beyond (1 for negative values).
 double clipDensity(double r) { return r < 0.0 ? 1.0 : (r > 1.0 ? 0.0 : 1.0 - r); }
 
@@ -147,7 +213,7 @@ double rawPattern(const Pigment& pg, const Vec3& p) {
     case K::Bozo:
     case K::Spotted: return noise(p, pg.noiseGenerator);
     case K::Granite: return granite(p, pg.noiseGenerator);
-    case K::Crackle: return 0.0; // refused by the parser
+    case K::Crackle: return crackle(pg, p);
     case K::Wrinkles: return wrinkles(p, pg.noiseGenerator);
     case K::Dents: {
         double n = noise(p, pg.noiseGenerator);
