@@ -59,6 +59,16 @@ std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
 }
 
 void Interpreter::parsePigmentBody(const Token& kw, const Token& open, Punct close, PigmentItem& item) {
+    // The rest of a body left out: to its '}' or, in a map entry, to the entry's ']'.
+    auto skipRest = [&](const Token& from, Punct end) {
+        if (end == Punct::RBrace) return skipBlock(from);
+        for (int depth = 0;;) {
+            Token t = next();
+            if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, from);
+            if (t.is(Punct::LBrace) || t.is(Punct::LBracket)) ++depth;
+            else if ((t.is(Punct::RBrace) || t.is(Punct::RBracket)) && depth-- == 0) return;
+        }
+    };
     bool first = true;
     for (;; first = false) {
         Token t = next();
@@ -91,18 +101,18 @@ void Interpreter::parsePigmentBody(const Token& kw, const Token& open, Punct clo
         if (parsePatternItem(t, item)) continue;
         if (outsidePigment(t.keyword) == kw_unsupported && t.kind == TokenKind::Keyword) {
             record(item.unsupported, *this, t, spelling(t) + " in a pigment");
-            skipBlock(open);
+            skipRest(open, close);
             return;
         }
         if (t.is(kw_function)) {
             record(item.unsupported, *this, t, "function pattern in a pigment");
-            skipBlock(open);
+            skipRest(open, close);
             return;
         }
         if (t.is(kw_pigment)) {
             // pigment { pigment_id } written with the keyword; not supported
             record(item.unsupported, *this, t, "nested pigment");
-            skipBlock(open);
+            skipRest(open, close);
             return;
         }
         unexpected(t, "a colour, a pattern, a pattern modifier, a transform or '}' in the pigment");
