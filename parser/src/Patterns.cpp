@@ -46,6 +46,20 @@ bool isColourKeyword(const Token& t) {
     }
 }
 
+// "color_map { M }" / "pigment_map { M }": a declared map of the same kind, then the '}'.
+bool copyMapIdentifier(Interpreter& in, const Token& kw, bool pigments, BlendMapItem& m) {
+    if (in.lookahead().kind != TokenKind::Identifier) return false;
+    Token id = in.next();
+    Value v = in.valueOf(id);
+    auto* map = std::get_if<std::shared_ptr<const BlendMapItem>>(&v);
+    if (!map || (*map)->value.pigments != pigments)
+        in.error(id, std::string("expected a ") + (pigments ? "pigment_map" : "color_map") + " identifier, but '" +
+                         in.spelling(id) + "' is " + typeName(v));
+    m = **map;
+    in.expect(Punct::RBrace, "to close", kw);
+    return true;
+}
+
 double asFloat(double v) { return static_cast<float>(v); } // POV-Ray keeps these as SNGL
 
 } // namespace
@@ -324,16 +338,7 @@ bool Interpreter::parsePatternItem(const Token& t, PigmentItem& item) {
 std::shared_ptr<const BlendMapItem> Interpreter::parseColourMap(const Token& kw) {
     Token lb = expect(Punct::LBrace, "after", kw);
     auto m = std::make_shared<BlendMapItem>();
-    if (lookahead().kind == TokenKind::Identifier) {
-        Token id = next();
-        Value v = valueOf(id);
-        auto* map = std::get_if<std::shared_ptr<const BlendMapItem>>(&v);
-        if (!map || (*map)->value.pigments)
-            error(id, "expected a color_map identifier, but '" + spelling(id) + "' is " + typeName(v));
-        *m = **map;
-        expect(Punct::RBrace, "to close", kw);
-        return m;
-    }
+    if (copyMapIdentifier(*this, kw, false, *m)) return m;
     auto& entries = m->value.entries;
     for (;;) {
         Token t = next();
@@ -383,16 +388,7 @@ std::shared_ptr<const BlendMapItem> Interpreter::parsePigmentMap(const Token& kw
     Token lb = expect(Punct::LBrace, "after", kw);
     auto m = std::make_shared<BlendMapItem>();
     m->value.pigments = true;
-    if (lookahead().kind == TokenKind::Identifier) {
-        Token id = next();
-        Value v = valueOf(id);
-        auto* map = std::get_if<std::shared_ptr<const BlendMapItem>>(&v);
-        if (!map || !(*map)->value.pigments)
-            error(id, "expected a pigment_map identifier, but '" + spelling(id) + "' is " + typeName(v));
-        *m = **map;
-        expect(Punct::RBrace, "to close", kw);
-        return m;
-    }
+    if (copyMapIdentifier(*this, kw, true, *m)) return m;
     for (;;) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
