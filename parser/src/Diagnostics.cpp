@@ -1,6 +1,7 @@
 // Compiler-style messages: file:line:column: error: text, the source line, a caret, and the
 // chain of includes and macro calls that led there.
 #include "Interpreter.h"
+#include "Spelling.h"
 
 #include <algorithm>
 #include <deque>
@@ -84,10 +85,9 @@ std::string formatAt(const SourceCache& sources, const SourceLocation& at, std::
 }
 } // namespace
 
-void Interpreter::error(const Token& at, const std::string& message) {
-    SourceLocation where = locationOf(at);
+// Innermost first: which include or macro call brought us to the current token.
+std::string Interpreter::callChain() const {
     std::string chain;
-    // Innermost first: which include or macro call brought us to this token.
     for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
         if (!it->hasCallSite) continue;
         SourceLocation from = locationOf(it->callSite);
@@ -98,8 +98,13 @@ void Interpreter::error(const Token& at, const std::string& message) {
         else
             chain += "  in function called from " + from.str() + "\n";
     }
+    return chain;
+}
+
+void Interpreter::error(const Token& at, const std::string& message) {
+    SourceLocation where = locationOf(at);
     endDebugLine();
-    throw ParseError(where, message, formatAt(sources_, where, at.file, "error", message, chain));
+    throw ParseError(where, message, formatAt(sources_, where, at.file, "error", message, callChain()));
 }
 
 void Interpreter::error(const SourceLocation& at, const std::string& message) {
@@ -121,7 +126,7 @@ void Interpreter::warning(const Token& at, const std::string& message) {
     std::string key = where.str() + message;
     if (!warningsShown_.insert(key).second) return;
     endDebugLine();
-    messages() << formatAt(sources_, where, at.file, "warning", message, "");
+    messages() << formatAt(sources_, where, at.file, "warning", message, callChain());
 }
 
 void Interpreter::warning(const SourceLocation& at, const std::string& message) {
@@ -137,7 +142,7 @@ void Interpreter::unexpected(const Token& t, const char* expected) {
     if (t.kind == TokenKind::Identifier && !lookup(t.symbol)) {
         msg = "undeclared identifier '" + spelling(t) + "'";
         // Where a scene item or modifier is expected, a misspelt keyword is the likely mistake.
-        std::string guess = suggestIdentifier(spelling(t), true);
+        std::string guess = suggestIdentifier(spelling(t));
         if (!guess.empty()) msg += " (did you mean '" + guess + "'?)";
         msg += std::string("; expected ") + expected;
     }
@@ -164,8 +169,7 @@ void Interpreter::lexFailure(const LexError& e) {
     error(t, e.message);
 }
 
-namespace {
-std::size_t editDistance(const std::string& a, const std::string& b) {
+std::size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
     for (std::size_t i = 1; i <= a.size(); ++i) {
@@ -176,23 +180,29 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
     }
     return prev[b.size()];
 }
-} // namespace
 
-std::string Interpreter::suggestIdentifier(const std::string& name, bool keywords) const {
-    std::string best;
-    if (name.size() > 64) return best; // nobody misspells a name that long; keep this cheap
-    std::size_t bestDistance = std::max<std::size_t>(1, name.size() / 3) + 1;
-    auto consider = [&](const std::string& candidate) {
-        if (candidate == name) return;
-        std::size_t gap = candidate.size() > name.size() ? candidate.size() - name.size() : name.size() - candidate.size();
-        if (gap >= bestDistance) return; // the edit distance is at least the length difference
-        std::size_t d = editDistance(name, candidate);
-        if (d < bestDistance) bestDistance = d, best = candidate;
-    };
-    scopes_.forEachName([&](std::uint32_t id) { consider(interner_.name(id)); });
-    if (keywords)
-        for (int k = 0; k < kw_unsupported; ++k) consider(std::string(keywordName(static_cast<Keyword>(k))));
-    return best;
+SpellingGuess::SpellingGuess(std::string_view word)
+    : word_(word), bestDistance_(std::max<std::size_t>(1, word.size() / 3) + 1) {
+    if (word.size() > 64) bestDistance_ = 0; // nobody misspells a name that long; keep this cheap
+}
+
+void SpellingGuess::consider(std::string_view candidate) {
+    if (candidate == word_) return;
+    std::size_t gap = candidate.size() > word_.size() ? candidate.size() - word_.size() : word_.size() - candidate.size();
+    if (gap >= bestDistance_) return; // the edit distance is at least the length difference
+    std::size_t d = editDistance(word_, candidate);
+    if (d < bestDistance_) bestDistance_ = d, best_ = candidate;
+}
+
+// Declared names come first, so that they win a tie with a keyword. Keywords are lower case, and
+// POV-Ray's convention gives user identifiers a capital to keep them apart: a name with one is
+// compared with declared names only ('Radius' is not a misspelt 'radius').
+std::string Interpreter::suggestIdentifier(const std::string& name) const {
+    SpellingGuess guess(name);
+    scopes_.forEachName([&](std::uint32_t id) { guess.consider(interner_.name(id)); });
+    if (std::none_of(name.begin(), name.end(), [](char c) { return c >= 'A' && c <= 'Z'; }))
+        for (int k = 0; k < kw_unsupported; ++k) guess.consider(keywordName(static_cast<Keyword>(k)));
+    return guess.best();
 }
 
 } // namespace pencil::sdl

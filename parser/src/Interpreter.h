@@ -45,7 +45,8 @@ public:
     [[noreturn]] void unexpected(const Token& t, const char* expected);
     [[noreturn]] void unclosed(const Token& end, const Token& keyword, const Token& brace);
     void unsupported(const Token& at, const std::string& feature); // error, or warning when skipping
-    std::string suggestIdentifier(const std::string& name, bool keywords = false) const;
+    std::string suggestIdentifier(const std::string& name) const; // a declared name or a keyword
+    std::string callChain() const; // "  included from F:L:C" lines, innermost first
 
     // ---- symbols ----
     std::shared_ptr<Symbol> lookup(std::uint32_t name) const;

@@ -1,5 +1,6 @@
 // The scanner: scene text -> token vector, once per file.
 #include "SourceCache.h"
+#include "Spelling.h"
 
 #include <cerrno>
 #include <cmath>
@@ -169,7 +170,13 @@ private:
             Token t = make(TokenKind::Directive, line, col);
             t.keyword = lookupKeyword(word);
             t.symbol = interner_.intern(word);
-            if (t.keyword == kw_count) fail(line, col, "unknown directive '#" + std::string(word) + "'");
+            if (t.keyword == kw_count) {
+                // The directives are the first keywords, #declare to #default.
+                SpellingGuess guess(word);
+                for (int k = kw_declare; k <= kw_default; ++k) guess.consider(keywordName(static_cast<Keyword>(k)));
+                std::string hint = guess.best().empty() ? "" : " (did you mean '#" + guess.best() + "'?)";
+                fail(line, col, "unknown directive '#" + std::string(word) + "'" + hint);
+            }
             f_.tokens.push_back(t);
             return;
         }

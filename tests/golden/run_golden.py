@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Golden scene tests for `pencil parse`.
 
-Usage: run_golden.py --pencil PATH [--povray PATH] [--dir SCENES_DIR] [files...]
+Usage: run_golden.py --pencil PATH [--povray PATH] [--dir SCENES_DIR] [--update] [files...]
 
 Every *.pov in the scenes folder (default: ../../scenes/tests next to this
 script) carries its expectations in comments:
@@ -19,12 +19,19 @@ script) carries its expectations in comments:
   // expect warning: TEXT           some warning line contains TEXT
   // expect no-warning              no warning is printed
 
+A scene NAME.pov with a file NAME.stderr beside it must print exactly that
+text on stderr (every message in full: location, source line, caret, include
+chain, suggestions, warnings). --update rewrites the .stderr file of every
+scene run that has one, and creates it for scenes named on the command line,
+from the current binary's output; read each rewritten text before committing.
+
 A scene without `expect error` must exit 0. Pencil runs with the scene
 folder as working directory and the file name as a relative path.
 Standard library only.
 """
 
 import argparse
+import difflib
 import json
 import math
 import os
@@ -42,7 +49,7 @@ POVRAY_TIMEOUT = 120
 
 WARNING_RE = re.compile(r"^\S.*?:\d+:\d+: warning: ")
 CARET_RE = re.compile(r"^\s*\^\s*$")
-CHAIN_RE = re.compile(r"^  (included from |in macro )")
+CHAIN_RE = re.compile(r"^  (included from |in macro |in function )")
 
 
 class Expectations:
@@ -289,7 +296,27 @@ def short(s, n=160):
     return s if len(s) <= n else s[: n - 3] + "..."
 
 
-def check(path, pencil, povray):
+def stderr_path(path):
+    return os.path.splitext(path)[0] + ".stderr"
+
+
+def check_exact_stderr(path, err, update):
+    """Compares stderr with NAME.stderr (or rewrites it with --update)."""
+    golden = stderr_path(path)
+    if update:
+        with open(golden, "w", encoding="utf-8", newline="") as f:
+            f.write(err)
+        return []
+    with open(golden, encoding="utf-8", newline="") as f:
+        want = f.read()
+    if err == want:
+        return []
+    diff = difflib.unified_diff(want.splitlines(keepends=True), err.splitlines(keepends=True),
+                                os.path.basename(golden), "stderr")
+    return ["stderr differs from " + os.path.basename(golden) + ":\n" + "".join(diff).rstrip("\n")]
+
+
+def check(path, pencil, povray, update=False):
     scene_dir, name = os.path.split(os.path.abspath(path))
     with open(path, encoding="utf-8", errors="replace") as f:
         text = f.read()
@@ -297,13 +324,16 @@ def check(path, pencil, povray):
         ex = parse_expectations(text)
     except ValueError as e:
         return [f"bad expectation: {e}"]
-    if ex.empty():
+    exact = update or os.path.exists(stderr_path(path))
+    if ex.empty() and not exact:
         return ["no expectations in file"]
 
     problems = []
     rc, out, err = run_pencil(pencil, scene_dir, name, ex.args, bool(ex.json))
     if rc is None:
         return [err]
+    if exact:
+        problems += check_exact_stderr(path, err, update)
     err_lines = err.splitlines()
     debug, warnings = split_stderr(err)
 
@@ -388,6 +418,8 @@ def main():
     ap.add_argument("--dir", default=os.path.join(here, "..", "..", "scenes", "tests"),
                     help="folder of scenes")
     ap.add_argument("-v", "--verbose", action="store_true", help="list every problem of a failing file")
+    ap.add_argument("--update", action="store_true",
+                    help="rewrite NAME.stderr from this binary's output (scenes that have one, and the named files)")
     ap.add_argument("files", nargs="*", help="scenes to run (default: every *.pov in --dir)")
     opts = ap.parse_args()
 
@@ -399,6 +431,8 @@ def main():
         files = [f if os.path.exists(f) else os.path.join(opts.dir, f) for f in opts.files]
     else:
         files = sorted(os.path.join(opts.dir, f) for f in os.listdir(opts.dir) if f.endswith(".pov"))
+    # Without named files, --update only rewrites the .stderr files that exist.
+    update = set(files if opts.files else [f for f in files if os.path.exists(stderr_path(f))]) if opts.update else set()
 
     passed = failed = 0
     for f in files:
@@ -406,7 +440,9 @@ def main():
         if not os.path.exists(f):
             problems = ["no such file"]
         else:
-            problems = check(f, pencil, povray)
+            problems = check(f, pencil, povray, f in update)
+            if f in update:
+                print(f"UPDATED {os.path.basename(stderr_path(f))}")
         if problems:
             failed += 1
             shown = problems if opts.verbose else problems[:3]
