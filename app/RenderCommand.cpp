@@ -302,7 +302,7 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          "then exact), %llu exact on a proven "
                          "surface, %llu rays to the background, %llu rays traced exactly, %llu pixels retraced\n"
                          "matrices    %llu transfer, %llu surface\n"
-                         "shadows     %llu volumes clear, %llu with occluders; %llu lights culled (outside a spot cone)\n",
+                         "shadows     %llu volumes clear, %llu with occluders; %llu lights culled (outside a spot cone or behind every point)\n",
                          static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
                          stats.tolerance, static_cast<unsigned long long>(p.paraxialHits),
                          static_cast<unsigned long long>(p.paraxialFallbacks), static_cast<unsigned long long>(p.surfaceHits),

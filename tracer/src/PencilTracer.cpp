@@ -555,9 +555,36 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
                 ++ctx.stats.lightsCulled;
                 continue;
             }
-            if (light.shadowless) continue;
             // A parallel light's direction toward it, the same for every point.
             const Vec3 lightAxis = light.parallel ? Vec3(-(light.pointAt - light.position).normalized()) : Vec3::Zero();
+            // The cosine of the light's angle from the facing normal at point i, and how far it
+            // can move for a predicted point (its normal error, and its point error turning the
+            // direction to the light).
+            auto cosine = [&](std::size_t i, double& spread) {
+                Vec3 toLight = light.parallel ? lightAxis : Vec3((light.position - hits[i].point).normalized());
+                Vec3 normal = state[i] == 2 ? predicted[i].normal : exact::facingNormal(hits[i], rays[i].ray);
+                spread = state[i] == 2 ? predicted[i].normalError +
+                                             2.0 * predicted[i].pointError / (light.position - hits[i].point).norm()
+                                       : 0.0;
+                return normal.dot(toLight);
+            };
+            // Behind the surface at every point (under POV-Ray's epsilon, where the shading
+            // skips the light before any shadow ray): it gives nothing to this pencil.
+            if (li < 64) {
+                bool behind = true;
+                for (std::size_t i = 0; i < n && behind; ++i) {
+                    if (!state[i]) continue;
+                    double spread;
+                    double c = cosine(i, spread);
+                    behind = c + spread + 1e-12 < exact::kEpsilon;
+                }
+                if (behind) {
+                    hints.culledLights |= std::uint64_t(1) << li;
+                    ++ctx.stats.lightsCulled;
+                    continue;
+                }
+            }
+            if (light.shadowless) continue;
             bool clear = false;
             std::vector<const Primitive*>& found = f.found;
             found.clear();
@@ -577,12 +604,8 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
                 bool selfClear = outside;
                 for (std::size_t i = 0; i < n && selfClear; ++i) {
                     if (!state[i]) continue;
-                    Vec3 toLight = light.parallel ? lightAxis : Vec3((light.position - hits[i].point).normalized());
-                    Vec3 normal = state[i] == 2 ? predicted[i].normal : exact::facingNormal(hits[i], rays[i].ray);
-                    double spread = state[i] == 2 ? predicted[i].normalError + 2.0 * predicted[i].pointError /
-                                                                                      (light.position - hits[i].point).norm()
-                                                  : 0.0;
-                    double c = normal.dot(toLight);
+                    double spread;
+                    double c = cosine(i, spread);
                     if (c + spread < exact::kEpsilon) continue; // casts no shadow ray
                     selfClear = precision[i] / std::max(c - spread, exact::kEpsilon) < 0.1 * exact::kSmallTolerance;
                 }
