@@ -1,6 +1,7 @@
 add_library(pencil_tracer
   src/ErrorBudget.cpp
   src/ExactTracer.cpp
+  src/Fog.cpp
   src/Noise.cpp
   src/Pattern.cpp
   src/ParaxialHit.cpp

@@ -415,6 +415,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
             fr.pos = p + 1;
             return std::shared_ptr<const FunctionDef>(f);
         }
+        case kw_fog: // a declared fog is outside the supported set
         case kw_unsupported: {
             Token after = lookahead();
             auto u = std::make_shared<Unsupported>();

@@ -199,6 +199,7 @@ private:
     void addTopLevelObject(const std::shared_ptr<ObjectNode>& node, const Token& at);
     void parseGlobalSettings(const Token& kw);
     void parseBackground(const Token& kw);
+    void parseFog(const Token& kw); // a fog { } of the scene (Settings::fogs)
     std::shared_ptr<const Object> freeze(const ObjectNode& node, const std::shared_ptr<const Texture>& inherited,
                                          const std::shared_ptr<const Interior>& inheritedInterior);
     bool reportUnsupported(const UnsupportedList& list, const Token& usedAt);

@@ -35,6 +35,7 @@ namespace pencil::sdl {
     X(shadowless) X(fade_distance) X(fade_power) X(fade_color) X(fade_colour) X(background)              \
     X(global_settings) X(assumed_gamma) X(max_trace_level) X(adc_bailout) X(ambient_light)              \
     X(charset) X(ascii) X(utf8) X(sys) X(noise_generator)                                               \
+    X(fog) X(fog_type) X(fog_alt) X(fog_offset) X(turb_depth) X(distance)                               \
     /* objects */                                                                                       \
     X(sphere) X(plane) X(box) X(cylinder) X(cone) X(open) X(quadric) X(union) X(intersection)           \
     X(difference) X(merge) X(object) X(clipped_by) X(bounded_by) X(inverse) X(hollow) X(no_shadow)       \

@@ -1,7 +1,8 @@
-// Top-level scene statements: camera, light_source, background, global_settings, objects;
+// Top-level scene statements: camera, light_source, background, fog, global_settings, objects;
 // and the freezing of parse-time objects into the immutable Scene.
 #include "ExpressionParser.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pencil::sdl {
@@ -232,6 +233,73 @@ void Interpreter::parseBackground(const Token& kw) {
     (void)kw;
 }
 
+void Interpreter::parseFog(const Token& kw) {
+    Token lb = expect(Punct::LBrace, "after 'fog'");
+    Fog fog;
+    fog.location = locationOf(kw);
+    auto turbulence = [&fog]() -> Turbulence& {
+        if (!fog.turbulence) fog.turbulence = Turbulence{};
+        return *fog.turbulence;
+    };
+    for (;;) {
+        Token t = next();
+        if (t.is(Punct::RBrace)) break;
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
+        Transform tr;
+        if (parseTransformModifier(t, tr)) {
+            // Only the up vector turns; POV-Ray ignores a translation (with a warning).
+            if (t.is(kw_translate)) warning(t, "a fog's up vector can't be translated");
+            fog.up = tr.vector(fog.up);
+            continue;
+        }
+        // A colour (a colour word or a declared colour) or, for old scenes, a bare distance.
+        bool colourId = false;
+        if (t.kind == TokenKind::Identifier)
+            if (auto sym = lookup(t.symbol))
+                if (auto* n = std::get_if<Numeric>(&sym->value)) colourId = n->colour;
+        if (colourId || (t.kind == TokenKind::Keyword &&
+                         (t.is(kw_color) || t.is(kw_colour) || t.is(kw_rgb) || t.is(kw_rgbf) || t.is(kw_rgbt) ||
+                          t.is(kw_rgbft) || t.is(kw_srgb) || t.is(kw_srgbf) || t.is(kw_srgbt) || t.is(kw_srgbft) ||
+                          t.is(kw_red) || t.is(kw_green) || t.is(kw_blue) || t.is(kw_filter) || t.is(kw_transmit)))) {
+            unget(t);
+            fog.colour = parseColour();
+            continue;
+        }
+        if (t.kind != TokenKind::Keyword || t.is(kw_x) || t.is(kw_y) || t.is(kw_z)) {
+            if (!startsNumericValue(*this, t)) unexpected(t, "a fog modifier or '}'");
+            unget(t);
+            fog.distance = parseFloat();
+            continue;
+        }
+        switch (t.keyword) { // the turbulence words are pattern words: no outsidePigment here
+        case kw_distance: fog.distance = parseFloat(); break;
+        case kw_fog_type: {
+            Token at = lookahead();
+            fog.type = static_cast<int>(parseFloat());
+            if (fog.type < 1 || fog.type > 2) warning(at, "unknown fog type (a constant fog is used)");
+            break;
+        }
+        case kw_fog_alt: fog.alt = parseFloat(); break;
+        case kw_fog_offset: fog.offset = parseFloat(); break;
+        case kw_turb_depth: fog.turbDepth = parseFloat(); break;
+        case kw_up: fog.up = parseVector3(); break;
+        case kw_turbulence: turbulence().amount = parseVector3(); break;
+        case kw_octaves: turbulence().octaves = std::clamp(static_cast<int>(parseFloat()), 1, 10); break;
+        case kw_omega: turbulence().omega = parseFloat(); break;
+        case kw_lambda: turbulence().lambda = parseFloat(); break;
+        default:
+            if (startsNumericValue(*this, t)) {
+                unget(t);
+                fog.distance = parseFloat();
+                break;
+            }
+            unexpected(t, "a fog modifier or '}'");
+        }
+    }
+    fog.up.normalize();
+    scene_.settings.fogs.push_back(fog);
+}
+
 void Interpreter::collectUnsupported(const ObjectNode& node, UnsupportedList& out) const {
     out.insert(out.end(), node.unsupported.begin(), node.unsupported.end());
     if (node.texture) out.insert(out.end(), node.texture->unsupported.begin(), node.texture->unsupported.end());
@@ -314,6 +382,7 @@ void Interpreter::parseStatement(const Token& t) {
             return;
         }
         case kw_background: parseBackground(t); return;
+        case kw_fog: parseFog(t); return;
         case kw_global_settings: parseGlobalSettings(t); return;
         case kw_unsupported:
             unsupported(t, spelling(t));

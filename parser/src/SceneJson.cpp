@@ -317,6 +317,28 @@ void writeSceneJson(std::ostream& out, const Scene& scene) {
     j.field("adc_bailout", scene.settings.adcBailout);
     j.rgb("ambient_light", scene.settings.ambientLight);
     j.colour("background", scene.settings.background);
+    if (!scene.settings.fogs.empty()) { // only where the scene has fog: other scenes' JSON stays as it was
+        j.key("fogs");
+        j.begin('[');
+        for (const Fog& f : scene.settings.fogs) {
+            j.begin('{');
+            j.field("fog_type", static_cast<double>(f.type));
+            j.field("distance", f.distance);
+            j.colour("color", f.colour);
+            j.field("fog_offset", f.offset);
+            j.field("fog_alt", f.alt);
+            j.vec("up", f.up);
+            if (f.turbulence) {
+                j.vec("turbulence", f.turbulence->amount);
+                j.field("octaves", static_cast<double>(f.turbulence->octaves));
+                j.field("omega", f.turbulence->omega);
+                j.field("lambda", f.turbulence->lambda);
+                j.field("turb_depth", f.turbDepth);
+            }
+            j.end('}');
+        }
+        j.end(']');
+    }
     if (scene.headerWidth) j.field("header_width", static_cast<double>(*scene.headerWidth));
     if (scene.headerHeight) j.field("header_height", static_cast<double>(*scene.headerHeight));
     j.end('}');

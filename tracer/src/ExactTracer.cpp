@@ -47,7 +47,8 @@ Colour pigmentAt(const Pigment& pigment, const Vec3& point) {
     return patterns::pigmentColour(pigment, point);
 }
 
-ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry) : scene_(scene), geometry_(geometry) {
+ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry)
+    : scene_(scene), geometry_(geometry), fog_(scene) {
     // Without #version POV-Ray 3.7 behaves as 3.62 (EffectiveLanguageVersion).
     effectiveVersion_ = scene.settings.versionSet ? scene.settings.languageVersion : 3.62;
     const Colour& bg = scene.settings.background;
@@ -59,8 +60,10 @@ Rgb ExactTracer::trace(const Ray& ray, double weight, int level, const InteriorS
                        RayCounters& counters, std::vector<Hit>& scratch) const {
     if (level >= scene_.settings.maxTraceLevel || weight < scene_.settings.adcBailout) return Rgb::Zero();
     Hit hit;
-    if (!geometry_.nearest(ray, kBoundHuge, false, hit, scratch, counters)) return background(ray.direction);
-    return shade(hit, ray, weight, continued ? level : level + 1, interiors, counters, scratch);
+    // Fog acts on the ray's whole colour, its surface's secondary rays included (TraceRay).
+    if (!geometry_.nearest(ray, kBoundHuge, false, hit, scratch, counters))
+        return fogged(ray, interiors, kBoundHuge, background(ray.direction));
+    return fogged(ray, interiors, hit.depth, shade(hit, ray, weight, continued ? level : level + 1, interiors, counters, scratch));
 }
 
 Vec3 facingNormal(const Hit& hit, const Ray& ray) {

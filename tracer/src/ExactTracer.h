@@ -3,6 +3,7 @@
 // brilliance, phong, specular, metallic; point, spot and parallel lights with fade; shadows
 // through filter/transmit; reflection (plain, falloff, fresnel, metallic, exponent,
 // conserve_energy); refraction with the interior stack, total internal reflection and fade.
+#include "Fog.h"
 #include "Pattern.h"
 #include "SceneGeometry.h"
 #include "ShadingBound.h"
@@ -100,6 +101,16 @@ public:
     }
     double effectiveVersion() const { return effectiveVersion_; }
 
+    // The scene's fogs, and whether they act on a ray inside `interiors` (POV-Ray's hollow rays).
+    const SceneFog& fog() const { return fog_; }
+    bool fogged(const InteriorStack& interiors) const {
+        return fog_.any() && fog_.fogsInside(interiors.items.data(), interiors.size);
+    }
+    // A ray's colour after the fogs over its depth (kBoundHuge for a ray that meets nothing).
+    Rgb fogged(const Ray& ray, const InteriorStack& interiors, double depth, const Rgb& colour) const {
+        return fogged(interiors) ? fog_.terms(ray, depth).apply(colour) : colour;
+    }
+
     // Attenuates `colour` by the objects between point and the light; false when fully blocked.
     bool shadow(const Vec3& point, const Vec3& toLight, double distance, const InteriorStack& eyeInteriors, Rgb& colour,
                 const std::vector<const Primitive*>* occluders, RayCounters& counters, std::vector<Hit>& scratch) const;
@@ -109,6 +120,7 @@ private:
     const SceneGeometry& geometry_;
     double effectiveVersion_;
     Rgb background_;
+    SceneFog fog_;
 
     Rgb shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
               RayCounters& counters, std::vector<Hit>& scratch) const;

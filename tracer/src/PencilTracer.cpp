@@ -192,7 +192,7 @@ void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, c
                 if (geometry_.nearestAmong(listed, r.ray, exact::kBoundHuge, false, f.listHits[i], ctx.scratch, ctx.rays)) {
                     f.listTops[i] = f.listHits[i].primitive->top;
                 } else {
-                    colour[r.slot] = tracer_.background(r.ray.direction);
+                    colour[r.slot] = tracer_.fogged(r.ray, interiors, exact::kBoundHuge, tracer_.background(r.ray.direction));
                     error[r.slot] = Rgb::Zero();
                 }
             }
@@ -268,7 +268,7 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
             return split(live, level, interiors, continued, from, camera, colour, error, ctx);
         markPencil(live, camera, ctx);
         for (const PencilRay& r : live) {
-            colour[r.slot] = tracer_.background(r.ray.direction);
+            colour[r.slot] = tracer_.fogged(r.ray, interiors, exact::kBoundHuge, tracer_.background(r.ray.direction));
             error[r.slot] = Rgb::Zero();
         }
         ctx.stats.backgroundRays += live.size();
@@ -363,9 +363,19 @@ double PencilTracer::shareShading(const std::vector<std::size_t>& members, std::
             if (u.bound[k] > 0) worst = std::max(worst, budget_.steps(path[k] * local[k], path[k] * u.bound[k]));
     }
     if (worst > budget_.tolerance()) return worst;
+    const bool fogged = tracer_.fogged(interiors);
     for (std::size_t i : members) {
+        const Rgb e = f.state[i] == 1 && i == sample ? Rgb(Rgb::Zero()) : u.bound;
         colour[rays[i].slot] = local;
-        error[rays[i].slot] = f.state[i] == 1 && i == sample ? Rgb(Rgb::Zero()) : u.bound;
+        error[rays[i].slot] = e;
+        if (fogged) { // each ray's own fog, over its depth (exact, or within its point's error)
+            const Ray& ray = rays[i].ray;
+            const double depth = f.hits[i].depth;
+            const exact::FogTerms t = tracer_.fog().terms(ray, depth);
+            colour[rays[i].slot] = t.apply(local);
+            if (f.state[i] == 1) error[rays[i].slot] = t.attenuation.abs() * e;
+            else error[rays[i].slot] = tracer_.fog().bound(ray, depth, f.predicted[i].pointError * (1 + 1e-9) + 1e-12 * depth, local, e);
+        }
         f.state[i] = 3;
     }
     ctx.stats.paraxialHits += fromMatrices;
@@ -637,7 +647,11 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
     std::vector<Pending>& pending = f.pending;
     pending.clear();
     f.groupCount = 0;
-    if (allClear) shadeSubPencils(rays, levelHere, interiors, hints, checker, colour, error, ctx);
+    // Shared shading gives each ray its own fog over its predicted depth, within that depth's
+    // error; a turbulent fog has no such bound, and its rays take their exact hits.
+    const bool fogged = tracer_.fogged(interiors);
+    if (allClear && (!fogged || tracer_.fog().boundable()))
+        shadeSubPencils(rays, levelHere, interiors, hints, checker, colour, error, ctx);
     for (std::size_t i = 0; i < n; ++i) {
         const PencilRay& r = rays[i];
         if (state[i] == 3) continue; // coloured with its sub-pencil
@@ -655,13 +669,14 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
         const exact::SurfaceResponse resp =
             tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch);
         if (resp.count == 0) {
-            colour[r.slot] = resp.local;
+            colour[r.slot] = tracer_.fogged(r.ray, interiors, hits[i].depth, resp.local);
             error[r.slot] = Rgb::Zero();
             continue;
         }
         // The rays the surface sends on go to sets of one kind and one interior stack.
         Pending p;
         p.slot = r.slot;
+        p.ray = i;
         p.local = resp.local;
         p.count = resp.count;
         const Interior* key = hits[i].primitive->interior;
@@ -700,6 +715,11 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
             const Rgb& child = g.colour[p.index[k]];
             c += exact::ExactTracer::term(p.coefficient[k], p.exponent[k], child);
             e += p.coefficient[k].abs() * exponentError(child, g.error[p.index[k]], p.exponent[k]);
+        }
+        if (fogged) { // over an exact depth: the colour's bound shrinks with the fog's attenuation
+            const exact::FogTerms t = tracer_.fog().terms(rays[p.ray].ray, hits[p.ray].depth);
+            c = t.apply(c);
+            e = t.attenuation.abs() * e;
         }
         colour[p.slot] = c;
         error[p.slot] = e;

@@ -50,6 +50,7 @@ struct PencilFrame {
     };
     struct Pending { // a ray waiting for its secondary rays' colours
         int slot = 0, count = 0;
+        std::size_t ray = 0; // its index in the set (for the fog over its depth)
         Rgb local = Rgb::Zero();
         std::array<Rgb, 2> coefficient;
         std::array<double, 2> exponent{};

@@ -207,6 +207,19 @@ struct Camera {
     Vec3 sky = Vec3::UnitY();
 };
 
+// fog { }: fog_type 1 (constant) or 2 (ground fog, its density 1 / (1 + h^2) above fog_offset
+// along up, in units of fog_alt), its colour's filter and transmit, and an optional turbulence
+// (turb_depth). Transforms turn `up` only (POV-Ray ignores a translation).
+struct Fog {
+    SourceLocation location;
+    int type = 1;
+    double distance = 0.0, alt = 0.0, offset = 0.0;
+    Colour colour;
+    Vec3 up = Vec3::UnitY(); // normalised
+    std::optional<Turbulence> turbulence;
+    double turbDepth = 0.5;
+};
+
 struct Settings {
     // `version` at the end of parsing. Without any #version (versionSet false) POV-Ray 3.7
     // reads 3.7 but lights and gammas the scene the legacy (3.62) way.
@@ -220,6 +233,7 @@ struct Settings {
     std::optional<SkySphere> skySphere;
     // global_settings { noise_generator }; pigments without their own take it when parsed.
     int noiseGenerator = 2;
+    std::vector<Fog> fogs; // in the order of the scene file
 };
 
 struct Scene {
