@@ -276,9 +276,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
             // "texture { A } texture { B }" declares a layered texture.
             while (lookahead().is(kw_texture)) {
                 Token more = next();
-                auto top = std::make_shared<TextureItem>(*parseTexture(more));
-                top->unsupported.push_back(Unsupported{"layered textures", locationOf(more)});
-                tex = top;
+                tex = layerTextures(*parseTexture(more), *tex, languageVersion(), locationOf(more));
             }
             return tex;
         }
@@ -534,7 +532,9 @@ void Interpreter::directiveDefault(const Token& d) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
         if (t.is(kw_texture)) {
-            defaultTexture_ = parseTexture(t);
+            auto tex = parseTexture(t);
+            if (tex->value.layered()) error(t, "a default texture cannot be layered");
+            defaultTexture_ = tex;
         } else if (t.is(kw_pigment)) {
             auto p = parsePigment(t);
             auto tex = std::make_shared<TextureItem>(*defaultTexture_);

@@ -209,6 +209,22 @@ std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) 
     return in;
 }
 
+std::shared_ptr<const TextureItem> layerTextures(const TextureItem& top, const TextureItem& under, double version,
+                                                 const SourceLocation& where) {
+    auto tex = std::make_shared<TextureItem>(top);
+    // Up to version 3.1 POV-Ray turns the layers' filter into transmit.
+    if (version <= 3.1 + 1e-9) tex->unsupported.push_back(Unsupported{"layered textures in a version 3.1 (or older) scene", where});
+    tex->value.below.push_back(TextureLayer{under.value.pigment, under.value.finish});
+    tex->value.below.insert(tex->value.below.end(), under.value.below.begin(), under.value.below.end());
+    tex->unsupported.insert(tex->unsupported.end(), under.unsupported.begin(), under.unsupported.end());
+    return tex;
+}
+
+void transformTexture(Texture& texture, const Transform& t) {
+    texture.pigment.transform = texture.pigment.transform.then(t);
+    for (TextureLayer& l : texture.below) l.pigment.transform = l.pigment.transform.then(t);
+}
+
 std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
     Token lb = expect(Punct::LBrace, "after", kw);
     auto tex = std::make_shared<TextureItem>(*defaultTexture_);
@@ -219,7 +235,7 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
         if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
         Transform tr;
         if (parseTransformModifier(t, tr)) {
-            tex->value.pigment.transform = tex->value.pigment.transform.then(tr);
+            transformTexture(tex->value, tr);
             continue;
         }
         if (copyDeclared(*this, t, first, tex, "a texture")) continue;
@@ -257,7 +273,7 @@ std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) 
         if (parseTransformModifier(t, tr)) {
             if (m->texture) {
                 auto tex = std::make_shared<TextureItem>(*m->texture);
-                tex->value.pigment.transform = tex->value.pigment.transform.then(tr);
+                transformTexture(tex->value, tr);
                 m->texture = tex;
             }
             continue;
@@ -265,12 +281,7 @@ std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) 
         if (copyDeclared(*this, t, first, m, "a material")) continue;
         if (t.is(kw_texture)) {
             auto tex = parseTexture(t);
-            if (m->texture) {
-                auto layered = std::make_shared<TextureItem>(*tex);
-                layered->unsupported.push_back(Unsupported{"layered textures", locationOf(t)});
-                tex = layered;
-            }
-            m->texture = tex;
+            m->texture = m->texture ? layerTextures(*tex, *m->texture, languageVersion(), locationOf(t)) : tex;
         } else if (t.is(kw_interior)) {
             m->interior = parseInterior(t);
         } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {

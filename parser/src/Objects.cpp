@@ -24,7 +24,7 @@ void transformNode(ObjectNode& n, const Transform& t) {
     n.object.transform = n.object.transform.then(t);
     if (n.texture) {
         auto tex = std::make_shared<TextureItem>(*n.texture);
-        tex->value.pigment.transform = tex->value.pigment.transform.then(t);
+        transformTexture(tex->value, t);
         n.texture = tex;
     }
     if (n.light) {
@@ -285,12 +285,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
         switch (outsidePigment(t.keyword)) {
         case kw_texture: {
             auto tex = parseTexture(t);
-            if (node->texture) {
-                auto layered = std::make_shared<TextureItem>(*tex);
-                layered->unsupported.push_back(Unsupported{"layered textures", locationOf(t)});
-                tex = layered;
-            }
-            node->texture = tex;
+            node->texture = node->texture ? layerTextures(*tex, *node->texture, languageVersion(), locationOf(t)) : tex;
             break;
         }
         case kw_pigment: {

@@ -231,6 +231,17 @@ void writeObject(Json& j, const Object& o) {
     if (o.texture) {
         writePigment(j, o.texture->pigment);
         writeFinish(j, o.texture->finish);
+        if (o.texture->layered()) { // the layers under the top one, nearest first
+            j.key("layers_below");
+            j.begin('[');
+            for (const TextureLayer& l : o.texture->below) {
+                j.begin('{');
+                writePigment(j, l.pigment);
+                writeFinish(j, l.finish);
+                j.end('}');
+            }
+            j.end(']');
+        }
     }
     if (o.interior) {
         j.key("interior");

@@ -85,6 +85,13 @@ bool Pigment::hasTransparency() const {
     return false;
 }
 
+bool Texture::opaque() const {
+    if (!pigment.hasTransparency()) return true;
+    for (const TextureLayer& l : below)
+        if (!l.pigment.hasTransparency()) return true;
+    return false;
+}
+
 const char* keywordOf(ObjectKind kind) {
     switch (kind) {
     case ObjectKind::Sphere: return "sphere";

@@ -138,46 +138,77 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     SurfaceResponse response;
     const Primitive& prim = *hit.primitive;
     if (!prim.texture) return response;
+    const Texture& texture = *prim.texture;
     const Vec3 normal = givenNormal ? *givenNormal : facingNormal(hit, ray);
-    const Finish& finish = prim.texture->finish;
-    const Colour C = pigmentAt(prim.texture->pigment, hit.point);
-    const Rgb rgb = C.rgb();
     const double adc = scene_.settings.adcBailout;
+    // Shading shared over a set of points is bounded for one layer only.
+    if (uncertainty && texture.layered()) uncertainty->ok = false;
 
-    // Reflectivity (ComputeReflectivity) and the reflection ray's weight.
-    double cosIncidence = -ray.direction.dot(normal);
-    double ior = 1.0;
-    if (finish.fresnel) {
-        // Relative ior for reflection: inverted with respect to refraction (ComputeRelativeIOR).
+    const double cosIncidence = -ray.direction.dot(normal);
+    // Relative ior for fresnel reflection: inverted with respect to refraction (ComputeRelativeIOR).
+    auto fresnelIor = [&] {
+        double ior = 1.0;
         if (const Interior* in = prim.interior) {
             if (interiors.empty()) ior = in->ior;
             else if (interiors.contains(in)) ior = interiors.size == 1 ? 1.0 / in->ior : interiors.back()->ior / in->ior;
             else ior = in->ior / interiors.back()->ior;
         }
-    }
-    const bool reflective = (finish.reflectionMax != 0.0).any() || (finish.reflectionMin != 0.0).any();
-    const Rgb reflec = reflective ? reflectivity(finish, cosIncidence, ior, rgb) : Rgb(Rgb::Zero());
-    const double reflWeight = weight * (finish.fresnel ? max3(reflec)
-                                                      : std::max(max3(finish.reflectionMax), max3(finish.reflectionMin)));
+        return ior;
+    };
 
-    // The layer's own brightness is reduced when it is transparent.
-    double att = effectiveVersion_ < 3.7 ? 1.0 - (C.filter * max3(rgb) + C.transmit) : 1.0 - C.filter - C.transmit;
+    // The layers, top first (ComputeLightedTexture), while enough of them shows through: each
+    // adds its own light filtered by the layers above; each reflects by its own finish with the
+    // weight left to it; the transmitted part is filtered by every layer.
+    struct LayerReflection {
+        Rgb reflec;
+        double weight, exponent;
+    };
+    std::array<LayerReflection, 8> reflections;
+    int reflectionCount = 0;
+    std::vector<LayerReflection> moreReflections;
+    Rgb result = Rgb::Zero();
+    Rgb filCol = Rgb::Ones();
+    double trans = 1.0;
+    const std::size_t layers = 1 + texture.below.size();
+    for (std::size_t layer = 0; layer < layers && (layer == 0 || trans > adc); ++layer) {
+        const Pigment& pigment = layer == 0 ? texture.pigment : texture.below[layer - 1].pigment;
+        const Finish& finish = layer == 0 ? texture.finish : texture.below[layer - 1].finish;
+        const Colour C = pigmentAt(pigment, hit.point);
+        const Rgb rgb = C.rgb();
 
-    Rgb result = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
-    if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)
-        for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
-            if (i < 64 && (hints.culledLights >> i & 1u)) continue;
-            bool clear = i < 64 && (hints.clearLights >> i & 1u);
-            result += lightContribution(scene_.lights[i], clear, hints, hit.point, normal, ray, interiors, C, finish, att,
-                                        counters, scratch, uncertainty);
+        // Reflectivity (ComputeReflectivity) and the reflection ray's weight.
+        const bool reflective = (finish.reflectionMax != 0.0).any() || (finish.reflectionMin != 0.0).any();
+        const Rgb reflec = reflective ? reflectivity(finish, cosIncidence, finish.fresnel ? fresnelIor() : 1.0, rgb)
+                                      : Rgb(Rgb::Zero());
+        if ((reflec != 0.0).any()) {
+            double w = weight * trans *
+                       (finish.fresnel ? max3(reflec) : std::max(max3(finish.reflectionMax), max3(finish.reflectionMin)));
+            LayerReflection r{reflec, w, finish.reflectionExponent};
+            if (reflectionCount < static_cast<int>(reflections.size())) reflections[reflectionCount++] = r;
+            else moreReflections.push_back(r);
         }
-    response.local = result;
 
-    Rgb filCol = transmitted(C);
-    if (finish.conserveEnergy)
-        filCol *= Rgb((1.0 - reflec[0]), (1.0 - reflec[1]), (1.0 - reflec[2])).min(1.0);
-    double trans = std::min(1.0, std::abs(grey(filCol)));
+        // The layer's own brightness is reduced when it is transparent.
+        double att = effectiveVersion_ < 3.7 ? 1.0 - (C.filter * max3(rgb) + C.transmit) : 1.0 - C.filter - C.transmit;
 
+        Rgb local = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
+        if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)
+            for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+                if (i < 64 && (hints.culledLights >> i & 1u)) continue;
+                bool clear = i < 64 && (hints.clearLights >> i & 1u);
+                local += lightContribution(scene_.lights[i], clear, hints, hit.point, normal, ray, interiors, C, finish,
+                                           att, counters, scratch, uncertainty);
+            }
+        if (layer == 0) result = local;
+        else result += local * filCol;
+
+        filCol *= transmitted(C);
+        if (finish.conserveEnergy)
+            filCol *= Rgb((1.0 - reflec[0]), (1.0 - reflec[1]), (1.0 - reflec[2])).min(1.0);
+        trans = std::min(1.0, std::abs(grey(filCol)));
+    }
+
+    // The transmitted part, bent by the top layer's normal.
     bool tir = false;
     if (prim.interior && trans > adc) {
         double w1 = filCol.abs().maxCoeff();
@@ -190,13 +221,25 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
         response.rays[response.count++] = s;
     }
 
-    // Under total internal reflection the reflection was already traced by the refraction step.
-    if (!tir && (reflec != 0.0).any()) {
-        SecondaryRay s = reflection(hit.point, ray, normal, reflWeight, level, interiors, counters);
-        s.coefficient = reflec;
-        s.exponent = finish.reflectionExponent;
-        response.rays[response.count++] = s;
+    // Under total internal reflection the reflection was already traced by the refraction step
+    // (every layer reflects about the top layer's normal). The rays beyond what a response
+    // holds are traced here and added to the surface's own light.
+    if (!tir) {
+        for (int i = 0; i < reflectionCount + static_cast<int>(moreReflections.size()); ++i) {
+            const LayerReflection& r = i < reflectionCount ? reflections[i] : moreReflections[i - reflectionCount];
+            SecondaryRay s = reflection(hit.point, ray, normal, r.weight, level, interiors, counters);
+            s.coefficient = r.reflec;
+            s.exponent = r.exponent;
+            if (response.count < static_cast<int>(response.rays.size())) {
+                response.rays[response.count++] = s;
+            } else {
+                if (uncertainty) uncertainty->ok = false;
+                result += term(s.coefficient, s.exponent,
+                               trace(s.ray, s.weight, s.level, s.interiors, s.continued, counters, scratch));
+            }
+        }
     }
+    response.local = result;
     return response;
 }
 
@@ -351,11 +394,23 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
             return false;
         }
         Colour c = pigmentAt(p.texture->pigment, hit.point);
-        if (std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout) {
-            colour = Rgb::Zero();
-            return false;
+        if (!p.texture->layered()) {
+            if (std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout) {
+                colour = Rgb::Zero();
+                return false;
+            }
+            colour *= transmitted(c);
+        } else {
+            // A layered texture lets through what every layer lets through; next to nothing
+            // is a full shadow (ComputeShadowTexture, ComputeShadowColour).
+            Rgb through = transmitted(c);
+            for (const TextureLayer& l : p.texture->below) through *= transmitted(pigmentAt(l.pigment, hit.point));
+            if (through.abs().sum() / 3.0 < scene_.settings.adcBailout) {
+                colour = Rgb::Zero();
+                return false;
+            }
+            colour *= through;
         }
-        colour *= transmitted(c);
         if (const Interior* in = p.interior) {
             // Shadow rays, unlike eye rays, also need fade_power > 0 (ComputeShadowTexture).
             if (interiors.contains(in) && in->fadePower > 0.0 && std::abs(in->fadeDistance) > kEpsilon)

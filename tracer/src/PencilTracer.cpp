@@ -112,6 +112,7 @@ bool outsideSpotCone(const LightSource& light, const Vec3& centre, double radius
 // A surface that sends no rays on: no reflection and nothing to see through.
 bool sendsNoRays(const Primitive& p) {
     if (!p.texture) return true;
+    if (p.texture->layered()) return false; // the layers' reflections and transparency: left to exact shading
     const Finish& f = p.texture->finish;
     return (f.reflectionMax == 0.0).all() && (f.reflectionMin == 0.0).all() && !p.texture->pigment.hasTransparency();
 }
@@ -136,7 +137,9 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
 // out once per surface.
 class CheckerGuard {
 public:
-    CheckerGuard(const Pigment& pigment, const Vec3* planeNormal) : pigment_(pigment) {
+    // A layered texture is never shared: its layers' pigments and lighting are not bounded.
+    CheckerGuard(const Pigment& pigment, const Vec3* planeNormal, bool layered = false)
+        : pigment_(pigment), layered_(layered) {
         if (pigment.kind == Pigment::Kind::Solid) return;
         const auto& inv = pigment.transform.inverse;
         for (int k = 0; k < 3; ++k) {
@@ -147,6 +150,7 @@ public:
         }
     }
     bool constantNear(const Vec3& point, double radius) const {
+        if (layered_) return false;
         if (pigment_.kind == Pigment::Kind::Solid) return true;
         if (pigment_.kind != Pigment::Kind::Checker) return false; // other patterns vary continuously
         const auto& inv = pigment_.transform.inverse;
@@ -163,6 +167,7 @@ public:
 
 private:
     const Pigment& pigment_;
+    bool layered_ = false;
     double row_[3] = {0, 0, 0}, fullRow_[3] = {0, 0, 0};
 };
 
@@ -640,7 +645,8 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
     // exactly.
     static const Pigment kNone;
     const CheckerGuard checker(surface.texture ? surface.texture->pigment : kNone,
-                               surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr);
+                               surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr,
+                               surface.texture && surface.texture->layered());
     // Rays hit exactly whose surface sends rays on wait, in compact form, for those rays' colours.
     using Group = PencilFrame::Group;
     using Pending = PencilFrame::Pending;

@@ -61,7 +61,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert) {
     p.interior = o.interior.get();
     p.noShadow = o.noShadow;
     p.inverted = inverted;
-    p.opaque = !o.texture || !o.texture->pigment.hasTransparency();
+    p.opaque = !o.texture || o.texture->opaque();
     p.order = order_;
     p.transform = o.transform;
     p.transformed = !o.transform.isIdentity();

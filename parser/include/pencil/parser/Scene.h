@@ -132,9 +132,21 @@ struct Interior {
     Rgb fadeColour = Rgb::Zero();
 };
 
-struct Texture {
+// One layer of a layered texture under its top layer.
+struct TextureLayer {
     Pigment pigment;
     Finish finish;
+};
+
+struct Texture {
+    Pigment pigment; // the top (or only) layer
+    Finish finish;
+    // A layered texture (several texture blocks on one object or in one declaration, the last
+    // written on top): the layers under the top one, the nearest to it first.
+    std::vector<TextureLayer> below;
+    bool layered() const { return !below.empty(); }
+    // POV-Ray's Test_Opacity: opaque when any layer's pigment has no filter or transmit.
+    bool opaque() const;
 };
 
 enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Union, Merge, Intersection, Difference };
