@@ -3,6 +3,7 @@ add_library(pencil_parser
   src/Declarations.cpp
   src/Diagnostics.cpp
   src/Expressions.cpp
+  src/FileIO.cpp
   src/Keywords.cpp
   src/Lexer.cpp
   src/Materials.cpp

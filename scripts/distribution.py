@@ -22,9 +22,16 @@ import sys
 EXAMPLES = "/usr/share/doc/povray/examples"
 
 
+SCRATCH = None  # working directory of the parses: what scenes #write lands there, not beside them
+
+
 def parse(pencil, path):
+    global SCRATCH
+    if SCRATCH is None:
+        import tempfile
+        SCRATCH = tempfile.mkdtemp(prefix="pencil-distribution-")
     try:
-        r = subprocess.run([pencil, "parse", os.path.basename(path)], cwd=os.path.dirname(path),
+        r = subprocess.run([pencil, "parse", os.path.abspath(path)], cwd=SCRATCH,
                            capture_output=True, text=True, timeout=120)
     except subprocess.TimeoutExpired:
         return False, "timeout after 120 s"

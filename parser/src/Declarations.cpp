@@ -35,6 +35,7 @@ const char* typeName(const Value& v) {
         return m && m->value.pigments ? "a pigment_map" : "a color_map";
     }
     case 17: return "a sky_sphere";
+    case 18: return "a file identifier";
     }
     return "a value";
 }

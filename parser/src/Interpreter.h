@@ -185,6 +185,15 @@ private:
     void directiveVersion(const Token& d);
     void directiveMessage(const Token& d);
     void directiveDefault(const Token& d);
+    // file I/O (FileIO.cpp)
+    void directiveFopen(const Token& d);
+    void directiveFclose(const Token& d);
+    void directiveRead(const Token& d);
+    void directiveWrite(const Token& d);
+    bool readDataValue(UserFile& f, Value& out, bool& atEnd);
+    std::shared_ptr<UserFile> userFile(const Token& ident, const char* directive);
+    void closeUserFile(const Token& ident);
+    bool readPermitted(const std::string& path) const;
     bool parseCondition(const Token& d); // "(expr)" -> truth
     // Skips tokens of the current frame to the matching #else/#elseif/#end (stopAtElse) or #end.
     // Returns the directive it stopped at (already consumed).
@@ -227,6 +236,7 @@ private:
     int includeDepth_ = 0;
     double languageVersion_ = 3.7; // what `version` reads before any #version
     bool versionSet_ = false;
+    std::uint64_t fileBytes_ = 0; // read and written by user file I/O, all files together
     Token eofToken_;
     Token currentFunctionEnd_;
 

@@ -12,6 +12,8 @@ namespace pencil::sdl {
     X(declare) X(local) X(undef) X(if) X(ifdef) X(ifndef) X(else) X(elseif) X(end) X(while) X(for)       \
     X(switch) X(case) X(range) X(break) X(macro) X(include) X(version) X(debug) X(warning) X(error)     \
     X(default)                                                                                          \
+    X(fopen) X(fclose) X(read) X(write) X(append) /* file I/O; then #write's binary types: */          \
+    X(sint8) X(sint16be) X(sint16le) X(sint32be) X(sint32le) X(uint8) X(uint16be) X(uint16le)         \
     /* language */                                                                                      \
     X(array) X(dimension_size) X(dimensions) X(defined) X(function) X(internal)             \
     X(deprecated) X(once)                                                                      \

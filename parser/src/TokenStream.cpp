@@ -227,6 +227,10 @@ void Interpreter::runDirective(const Token& d) {
     case kw_warning:
     case kw_error: directiveMessage(d); return;
     case kw_default: directiveDefault(d); return;
+    case kw_fopen: directiveFopen(d); return;
+    case kw_fclose: directiveFclose(d); return;
+    case kw_read: directiveRead(d); return;
+    case kw_write: directiveWrite(d); return;
     default: break;
     }
     if (d.keyword == kw_unsupported || d.keyword < kw_count)

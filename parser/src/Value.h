@@ -99,6 +99,7 @@ struct FunctionDef {
 };
 
 struct ArrayValue;
+struct UserFile; // an open #fopen file (FileIO.cpp)
 
 using Value = std::variant<std::monostate, Numeric, std::string, std::shared_ptr<ArrayValue>,
                            std::shared_ptr<const ObjectNode>, std::shared_ptr<const TextureItem>,
@@ -107,7 +108,8 @@ using Value = std::variant<std::monostate, Numeric, std::string, std::shared_ptr
                            std::shared_ptr<const Camera>, std::shared_ptr<const LightItem>,
                            std::shared_ptr<const Transform>, std::shared_ptr<const FunctionDef>,
                            std::shared_ptr<const MacroDef>, std::shared_ptr<const Unsupported>,
-                           std::shared_ptr<const BlendMapItem>, std::shared_ptr<const SkySphereItem>>;
+                           std::shared_ptr<const BlendMapItem>, std::shared_ptr<const SkySphereItem>,
+                           std::shared_ptr<UserFile>>;
 
 struct ArrayValue {
     std::vector<int> dims;

@@ -21,6 +21,7 @@ struct ParseOptions {
     std::size_t maxArrayElements = 10'000'000; // one array (4x that for all arrays together)
     std::size_t maxStringLength = 16u << 20;  // bytes in one string
     std::size_t maxObjects = 5'000'000;       // objects in the finished scene (CSG children included)
+    std::uint64_t maxFileBytes = 64u << 20;   // #fopen files read and #write output, all together
     int maxMacroDepth = 1000;
     int maxIncludeDepth = 64;
     int imageWidth = 320, imageHeight = 240; // image_width / image_height
