@@ -1,6 +1,6 @@
 // libFuzzer target: one input is one scene file, parsed the way `pencil parse --json` parses it
 // (the parser's own thread with its large stack, the standard include folder searched, the JSON
-// written). Bad input must end in a ParseError; any other exception, a crash, a sanitizer
+// written), except that #fopen cannot write. Bad input must end in a ParseError; any other exception, a crash, a sanitizer
 // report, a hang or a runaway allocation is a finding.
 #include "pencil/parser/Parser.h"
 #include "pencil/parser/SceneJson.h"
@@ -38,6 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.maxObjects = 20'000;
     options.maxMacroDepth = 200;
     options.maxIncludeDepth = 16;
+    options.maxFileBytes = 1u << 20;
+    // #fopen may read, but never write: the fuzzer's inputs must not touch the file system.
+    options.fileWrites = false;
 
     std::string text(reinterpret_cast<const char*>(data), size);
     try {

@@ -148,6 +148,7 @@ void Interpreter::directiveFopen(const Token& d) {
         f->reading = true;
         f->path = found;
     } else if (mode.is(kw_write) || mode.is(kw_append)) {
+        if (!options_.fileWrites) error(nameAt, "writing \"" + given + "\" is not permitted (file writes are turned off)");
         fs::path target = resolved(given);
         if (!writePermitted(target))
             error(nameAt, "writing \"" + given + "\" is not permitted (POV-Ray's file access policy: only the "

@@ -22,6 +22,7 @@ struct ParseOptions {
     std::size_t maxStringLength = 16u << 20;  // bytes in one string
     std::size_t maxObjects = 5'000'000;       // objects in the finished scene (CSG children included)
     std::uint64_t maxFileBytes = 64u << 20;   // #fopen files read and #write output, all together
+    bool fileWrites = true; // false: #fopen for write or append is an error (no file is ever written)
     int maxMacroDepth = 1000;
     int maxIncludeDepth = 64;
     int imageWidth = 320, imageHeight = 240; // image_width / image_height
