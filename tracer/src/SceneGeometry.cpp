@@ -53,13 +53,22 @@ Transform canonicalFrame(const Vec3& origin, const Vec3& axis, double radius, do
 
 } // namespace
 
-const Primitive* SceneGeometry::build(const Object& o, bool invert) {
+const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath path) {
     store_.emplace_back();
     Primitive& p = store_.back();
     const bool inverted = o.inverse != invert;
     p.texture = o.texture.get();
     p.interior = o.interior.get();
-    p.noShadow = o.noShadow;
+    // A parent's no_shadow goes to its children; a union whose children all have it has it.
+    bool flag = o.noShadow || path.inherited;
+    if (o.kind == ObjectKind::Union && !o.children.empty())
+        flag = flag || std::all_of(o.children.begin(), o.children.end(), [](const auto& c) { return c->noShadow; });
+    // A union (not a merge, not inverted into an intersection, not clipped) is split: its
+    // children stand alone in the bounding hierarchy, each tested with its own flag.
+    const bool split = path.standsAlone && o.kind == ObjectKind::Union && !inverted && o.clippedBy.empty();
+    if (path.standsAlone && !split) path.heldFlag = flag;
+    p.noShadowHit = path.heldFlag;
+    ShadowPath childPath{flag, split, path.heldFlag};
     p.inverted = inverted;
     p.opaque = !o.texture || o.texture->opaque();
     p.order = order_;
@@ -140,7 +149,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert) {
         p.kind = k;
         for (std::size_t i = 0; i < o.children.size(); ++i) {
             bool childInvert = inverted != (o.kind == ObjectKind::Difference && i > 0);
-            p.children.push_back(build(*o.children[i], childInvert));
+            p.children.push_back(build(*o.children[i], childInvert, childPath));
         }
         bool first = true;
         Aabb b;
@@ -157,7 +166,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert) {
             if (!c->opaque) p.opaque = false;
     }
     for (const auto& clip : o.clippedBy) {
-        const Primitive* c = build(*clip, false);
+        const Primitive* c = build(*clip, false, ShadowPath{});
         p.clips.push_back(c);
         if (!c->inverted) p.bounds = intersectBoxes(p.bounds, c->bounds);
     }
@@ -171,8 +180,16 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
     std::vector<const Primitive*> bounded;
     for (const auto& o : scene.objects) {
         std::size_t first = store_.size();
-        const Primitive* p = build(*o, false);
-        for (std::size_t i = first; i < store_.size(); ++i) store_[i].top = p;
+        Primitive* p = const_cast<Primitive*>(build(*o, false, ShadowPath{}));
+        // The whole object is skipped by shadow rays when every hit on it would be.
+        bool allSkipped = true;
+        for (std::size_t i = first; i < store_.size(); ++i) {
+            store_[i].top = p;
+            const bool leaf = store_[i].children.empty() && store_[i].kind != PrimitiveKind::Union &&
+                              store_[i].kind != PrimitiveKind::Merge && store_[i].kind != PrimitiveKind::Intersection;
+            if (leaf && !store_[i].noShadowHit) allSkipped = false;
+        }
+        p->noShadow = allSkipped;
         ++order_;
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);
@@ -222,6 +239,7 @@ void SceneGeometry::consider(const Primitive& p, const Ray& ray, bool shadowRay,
     scratch.clear();
     p.intersect(ray, scratch, counters.tests);
     for (const Hit& h : scratch) {
+        if (shadowRay && h.primitive->noShadowHit) continue;
         // Coincident surfaces: an exact tie goes to the object that comes first in the scene.
         bool better = h.depth < closest || (found && h.depth == closest && p.order < best.primitive->order);
         if (better && h.depth >= kMinIsectDepth && (!shadowRay || h.depth > kSmallTolerance)) {
@@ -265,7 +283,7 @@ bool SceneGeometry::blocks(const Primitive& p, const Ray& ray, double maxDepth, 
     scratch.clear();
     p.intersect(ray, scratch, counters.tests);
     for (const Hit& h : scratch)
-        if (h.depth > kSmallTolerance && h.depth >= kMinIsectDepth && h.depth < maxDepth) return true;
+        if (!h.primitive->noShadowHit && h.depth > kSmallTolerance && h.depth >= kMinIsectDepth && h.depth < maxDepth) return true;
     return false;
 }
 

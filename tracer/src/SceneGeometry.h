@@ -52,7 +52,15 @@ private:
         Vec3 ballCentre = Vec3::Zero(); // the box's bounding ball, for the pencil volumes' tests
         double ballRadius = 0;
     };
-    const Primitive* build(const Object& object, bool invert);
+    // How POV-Ray's parser and bounding hierarchy see no_shadow along the path to an object:
+    // the flag inherited from its parents, whether it still stands alone in the hierarchy (the
+    // top level, or a child of a split union), and the flag of the object that holds it there.
+    // Inside any other object (a merge, an intersection, a clipped union) POV-Ray's shadow rays
+    // take every child's hits: only the holding object's flag counts.
+    struct ShadowPath {
+        bool inherited = false, standsAlone = true, heldFlag = false;
+    };
+    const Primitive* build(const Object& object, bool invert, ShadowPath path);
     int buildBvh(int first, int count);
     bool blocks(const Primitive& p, const Ray& ray, double maxDepth, std::vector<Hit>& scratch,
                 RayCounters& counters) const;
