@@ -376,6 +376,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         in_.expect(Punct::RParen, "to close", fn);
         auto* obj = std::get_if<std::shared_ptr<const ObjectNode>>(&v);
         if (!obj) in_.error(at, "'" + in_.spelling(fn) + "' needs an object");
+        if (!*obj) in_.error(at, "'" + in_.spelling(fn) + "' of an object that was left out (unsupported)");
         Bounds b = worldBounds(**obj);
         return vec(fn.keyword == kw_min_extent ? b.min : b.max);
     }

@@ -150,6 +150,11 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
         if (t.kind == TokenKind::Identifier) {
             Value symValue = valueOf(t);
             if (auto* o = std::get_if<std::shared_ptr<const ObjectNode>>(&symValue)) {
+                if (!*o) { // declared from an object left out (--skip-unsupported): so is this one
+                    warning(t, "'" + spelling(t) + "' was left out (unsupported), and so is this object");
+                    skipBlock(lb);
+                    return nullptr;
+                }
                 node = cloneNode(**o);
             } else if (auto* l = std::get_if<std::shared_ptr<const LightItem>>(&symValue)) {
                 node = std::make_shared<ObjectNode>();
