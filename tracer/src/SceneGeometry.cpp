@@ -250,23 +250,19 @@ void SceneGeometry::consider(const Primitive& p, const Ray& ray, bool shadowRay,
     }
 }
 
-bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit& best, std::vector<Hit>& scratch,
-                            RayCounters& counters) const {
-    ++counters.sceneSearches;
-    double closest = maxDepth;
-    bool found = false;
-    for (const Primitive* p : unbounded_) consider(*p, ray, shadowRay, closest, best, found, scratch, counters);
-    if (nodes_.empty()) return found;
+template <class Visit>
+bool SceneGeometry::traverse(const Ray& ray, const double& maxDepth, Visit visit) const {
+    if (nodes_.empty()) return false;
     Vec3 inv(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
     int stack[128];
     int top = 0;
     stack[top++] = 0;
     while (top > 0) {
         const Node& n = nodes_[stack[--top]];
-        if (!n.box.hit(ray.origin, inv, closest)) continue;
+        if (!n.box.hit(ray.origin, inv, maxDepth)) continue;
         if (n.left < 0) {
             for (int i = n.first; i < n.first + n.count; ++i)
-                consider(*ordered_[i], ray, shadowRay, closest, best, found, scratch, counters);
+                if (visit(*ordered_[i])) return true;
         } else if (top + 2 <= 128) {
             // The nearer child first, so that its hits shorten the search of the farther one.
             bool leftFirst = ray.direction[n.axis] >= 0;
@@ -274,6 +270,19 @@ bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit
             stack[top++] = leftFirst ? n.left : n.right;
         }
     }
+    return false;
+}
+
+bool SceneGeometry::nearest(const Ray& ray, double maxDepth, bool shadowRay, Hit& best, std::vector<Hit>& scratch,
+                            RayCounters& counters) const {
+    ++counters.sceneSearches;
+    double closest = maxDepth;
+    bool found = false;
+    for (const Primitive* p : unbounded_) consider(*p, ray, shadowRay, closest, best, found, scratch, counters);
+    traverse(ray, closest, [&](const Primitive& p) {
+        consider(p, ray, shadowRay, closest, best, found, scratch, counters);
+        return false;
+    });
     return found;
 }
 
@@ -298,23 +307,7 @@ bool SceneGeometry::occluded(const Ray& ray, double maxDepth, const std::vector<
     ++counters.sceneSearches;
     for (const Primitive* p : unbounded_)
         if (blocks(*p, ray, maxDepth, scratch, counters)) return true;
-    if (nodes_.empty()) return false;
-    Vec3 inv(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
-    int stack[128];
-    int top = 0;
-    stack[top++] = 0;
-    while (top > 0) {
-        const Node& n = nodes_[stack[--top]];
-        if (!n.box.hit(ray.origin, inv, maxDepth)) continue;
-        if (n.left < 0) {
-            for (int i = n.first; i < n.first + n.count; ++i)
-                if (blocks(*ordered_[i], ray, maxDepth, scratch, counters)) return true;
-        } else if (top + 2 <= 128) {
-            stack[top++] = n.right;
-            stack[top++] = n.left;
-        }
-    }
-    return false;
+    return traverse(ray, maxDepth, [&](const Primitive& p) { return blocks(p, ray, maxDepth, scratch, counters); });
 }
 
 bool SceneGeometry::nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth,

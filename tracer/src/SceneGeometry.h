@@ -62,6 +62,11 @@ private:
     };
     const Primitive* build(const Object& object, bool invert, ShadowPath path);
     int buildBvh(int first, int count);
+    // Visits the bounded objects whose boxes the ray meets before maxDepth (read at every node:
+    // a nearest-hit search shortens it as it goes), nearer subtrees first; stops when visit
+    // returns true, and returns whether it did.
+    template <class Visit>
+    bool traverse(const Ray& ray, const double& maxDepth, Visit visit) const;
     bool blocks(const Primitive& p, const Ray& ray, double maxDepth, std::vector<Hit>& scratch,
                 RayCounters& counters) const;
     void consider(const Primitive& p, const Ray& ray, bool shadowRay, double& closest, Hit& best, bool& found,
