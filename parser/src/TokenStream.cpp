@@ -79,9 +79,14 @@ bool Interpreter::isSafeInLookahead(const Token& d) const {
     switch (d.keyword) {
     case kw_else:
     case kw_elseif:
-    case kw_break:
+    case kw_break: return !frames_.back().blocks.empty();
     case kw_case:
-    case kw_range: return !frames_.back().blocks.empty();
+    case kw_range: {
+        // Only the next clause of a matched #case (a fall-through): right after a #switch's
+        // value, inside an enclosing #if or loop, the first #case is the switch's own.
+        const Frame& f = frames_.back();
+        return !f.blocks.empty() && f.blocks.back().kind == Block::Case;
+    }
     case kw_end: {
         const Frame& f = frames_.back();
         if (f.blocks.empty()) return f.kind == Frame::Macro;
