@@ -109,6 +109,7 @@ def render(args):
     import tempfile
     with open(args.list) as f:
         names = [l.strip() for l in f if l.strip() and not l.startswith("#")]
+    args.pencil, args.examples = os.path.abspath(args.pencil), os.path.abspath(args.examples)
     agree = 0
     with tempfile.TemporaryDirectory(prefix="pencil-distribution-") as tmp:
         for name in names:
@@ -117,8 +118,9 @@ def render(args):
             # Ours as EXR, so that pencil mode's predicted error per pixel is part of the allowance.
             ours, ref, report = (os.path.join(tmp, stem + s) for s in ("-ours.exr", "-ref.png", ".json"))
             size = ["-W", args.size.split("x")[0], "-H", args.size.split("x")[1]] if args.size else []
+            # In the scratch folder: what a scene #writes (the portfolio pages) must not land here.
             r1 = subprocess.run([args.pencil, "render", scene, "-o", ours, "--mode", args.mode, "--quiet"] + size,
-                                capture_output=True, text=True)
+                                capture_output=True, text=True, cwd=tmp)
             r2 = subprocess.run([args.pencil, "reference", scene, "-o", ref, "--bits", "16", "--linear", "--quiet"] + size,
                                 capture_output=True, text=True)
             if r1.returncode or r2.returncode:
