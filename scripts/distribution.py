@@ -122,7 +122,7 @@ def render(args):
             r1 = subprocess.run([args.pencil, "render", scene, "-o", ours, "--mode", args.mode, "--quiet"] + size,
                                 capture_output=True, text=True, cwd=tmp)
             r2 = subprocess.run([args.pencil, "reference", scene, "-o", ref, "--bits", "16", "--linear", "--quiet"] + size,
-                                capture_output=True, text=True)
+                                capture_output=True, text=True, cwd=tmp)
             if r1.returncode or r2.returncode:
                 print(f"FAIL {name}: render {r1.returncode} {r1.stderr.strip()[:200]} / reference {r2.returncode} "
                       f"{r2.stderr.strip()[:200]}")
