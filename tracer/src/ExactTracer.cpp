@@ -62,7 +62,7 @@ Rgb ExactTracer::trace(const Ray& ray, double weight, int level, const InteriorS
     Hit hit;
     // Fog acts on the ray's whole colour, its surface's secondary rays included (TraceRay).
     if (!geometry_.nearest(ray, kBoundHuge, false, hit, scratch, counters))
-        return fogged(ray, interiors, kBoundHuge, background(ray.direction));
+        return miss(ray, interiors);
     return fogged(ray, interiors, hit.depth, shade(hit, ray, weight, continued ? level : level + 1, interiors, counters, scratch));
 }
 

@@ -99,6 +99,10 @@ public:
         const auto& sky = scene_.settings.skySphere;
         return sky ? patterns::skyColour(*sky, direction, background_, effectiveVersion_ < 3.7) : background_;
     }
+    // What a ray that meets nothing brings back: the background, through the fogs over BOUND_HUGE.
+    Rgb miss(const Ray& ray, const InteriorStack& interiors) const {
+        return fogged(ray, interiors, kBoundHuge, background(ray.direction));
+    }
     double effectiveVersion() const { return effectiveVersion_; }
 
     // The scene's fogs, and whether they act on a ray inside `interiors` (POV-Ray's hollow rays).

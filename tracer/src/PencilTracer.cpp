@@ -197,7 +197,7 @@ void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, c
                 if (geometry_.nearestAmong(listed, r.ray, exact::kBoundHuge, false, f.listHits[i], ctx.scratch, ctx.rays)) {
                     f.listTops[i] = f.listHits[i].primitive->top;
                 } else {
-                    colour[r.slot] = tracer_.fogged(r.ray, interiors, exact::kBoundHuge, tracer_.background(r.ray.direction));
+                    colour[r.slot] = tracer_.miss(r.ray, interiors);
                     error[r.slot] = Rgb::Zero();
                 }
             }
@@ -273,7 +273,7 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
             return split(live, level, interiors, continued, from, camera, colour, error, ctx);
         markPencil(live, camera, ctx);
         for (const PencilRay& r : live) {
-            colour[r.slot] = tracer_.fogged(r.ray, interiors, exact::kBoundHuge, tracer_.background(r.ray.direction));
+            colour[r.slot] = tracer_.miss(r.ray, interiors);
             error[r.slot] = Rgb::Zero();
         }
         ctx.stats.backgroundRays += live.size();

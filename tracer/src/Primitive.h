@@ -62,7 +62,7 @@ enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, C
 struct Primitive {
     PrimitiveKind kind = PrimitiveKind::Sphere;
     bool inverted = false;
-    bool noShadow = false;    // top level: no hit on it stops a shadow ray
+    bool noShadow = false;    // no hit on it (a CSG node: on any of its children) stops a shadow ray
     bool noShadowHit = false; // hits on it are ignored by shadow rays: the object POV-Ray's bounding
                               // hierarchy holds it in (a split union's children stand alone) has no_shadow
     bool opaque = true; // no filter or transmit anywhere in its texture

@@ -68,6 +68,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
     const bool split = path.standsAlone && o.kind == ObjectKind::Union && !inverted && o.clippedBy.empty();
     if (path.standsAlone && !split) path.heldFlag = flag;
     p.noShadowHit = path.heldFlag;
+    p.noShadow = p.noShadowHit; // a CSG node: below, when every child's hits are skipped
     ShadowPath childPath{flag, split, path.heldFlag};
     p.inverted = inverted;
     p.opaque = !o.texture || o.texture->opaque();
@@ -151,6 +152,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
             bool childInvert = inverted != (o.kind == ObjectKind::Difference && i > 0);
             p.children.push_back(build(*o.children[i], childInvert, childPath));
         }
+        p.noShadow = std::all_of(p.children.begin(), p.children.end(), [](const Primitive* c) { return c->noShadow; });
         bool first = true;
         Aabb b;
         for (const Primitive* c : p.children) {
@@ -180,16 +182,8 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
     std::vector<const Primitive*> bounded;
     for (const auto& o : scene.objects) {
         std::size_t first = store_.size();
-        Primitive* p = const_cast<Primitive*>(build(*o, false, ShadowPath{}));
-        // The whole object is skipped by shadow rays when every hit on it would be.
-        bool allSkipped = true;
-        for (std::size_t i = first; i < store_.size(); ++i) {
-            store_[i].top = p;
-            const bool leaf = store_[i].children.empty() && store_[i].kind != PrimitiveKind::Union &&
-                              store_[i].kind != PrimitiveKind::Merge && store_[i].kind != PrimitiveKind::Intersection;
-            if (leaf && !store_[i].noShadowHit) allSkipped = false;
-        }
-        p->noShadow = allSkipped;
+        const Primitive* p = build(*o, false, ShadowPath{});
+        for (std::size_t i = first; i < store_.size(); ++i) store_[i].top = p;
         ++order_;
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);
