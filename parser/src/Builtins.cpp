@@ -125,7 +125,7 @@ Value Interpreter::evaluateFunction(const FunctionDef& f, const std::vector<Nume
     Numeric result = parseNumeric();
     Token end = next();
     if (end.kind != TokenKind::EndOfInput) unexpected(end, "the end of the function body");
-    frames_.pop_back();
+    popFrame();
     pushback_.swap(savedPushback);
     currentFunctionEnd_ = savedEnd;
     functionArgs_.pop_back();

@@ -45,14 +45,15 @@ std::shared_ptr<Symbol> Interpreter::lookup(std::uint32_t name) const {
     return s ? *s : nullptr;
 }
 
-std::shared_ptr<Symbol> Interpreter::lookupChecked(const Token& ident) {
-    auto sym = lookup(ident.symbol);
-    if (!sym) {
+const std::shared_ptr<Symbol>& Interpreter::lookupChecked(const Token& ident) {
+    const std::shared_ptr<Symbol>* found = scopes_.find(ident.symbol);
+    if (!found) {
         std::string msg = "undeclared identifier '" + spelling(ident) + "'";
         std::string guess = suggestIdentifier(spelling(ident));
         if (!guess.empty()) msg += " (did you mean '" + guess + "'?)";
         error(ident, msg);
     }
+    const std::shared_ptr<Symbol>& sym = *found;
     if (sym->deprecated && !(sym->deprecatedOnce && sym->deprecationShown)) {
         sym->deprecationShown = true;
         warning(ident, "'" + spelling(ident) + "' is deprecated" +
@@ -111,7 +112,7 @@ void Interpreter::declare(std::uint32_t name, Value value, bool local, const Tok
             (*existing)->value = std::move(value);
             return;
         }
-        auto s = std::make_shared<Symbol>();
+        auto s = newSymbol();
         s->value = std::move(value);
         s->declaredAt = locationOf(at);
         scopes_.bindCurrent(name, std::move(s));
@@ -121,7 +122,7 @@ void Interpreter::declare(std::uint32_t name, Value value, bool local, const Tok
         existing->value = std::move(value);
         return;
     }
-    auto s = std::make_shared<Symbol>();
+    auto s = newSymbol();
     s->value = std::move(value);
     s->declaredAt = locationOf(at);
     scopes_.bind(0, name, std::move(s));
@@ -175,7 +176,7 @@ void Interpreter::directiveDeclare(const Token& d, bool local) {
         declare(name.symbol, std::move(v), false, name);
     } else if (scopes_.depth() >= depth) {
         // A new local in the table that was current when the directive began (if it still exists).
-        auto sym = std::make_shared<Symbol>();
+        auto sym = newSymbol();
         sym->value = std::move(v);
         sym->declaredAt = locationOf(name);
         scopes_.bind(depth - 1, name.symbol, sym);

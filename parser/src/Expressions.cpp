@@ -304,8 +304,7 @@ Numeric ExpressionParser::identifierValue(const Token& t) {
         auto it = args.find(t.symbol);
         if (it != args.end()) return it->second;
     }
-    auto sym = in_.lookupChecked(t);
-    const Value& v = sym->value;
+    const Value& v = in_.lookupChecked(t)->value;
     if (auto* n = std::get_if<Numeric>(&v)) return *n;
     if (auto* f = std::get_if<std::shared_ptr<const FunctionDef>>(&v)) {
         auto keep = *f; // the arguments may redeclare the function

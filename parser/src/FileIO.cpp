@@ -160,7 +160,7 @@ void Interpreter::directiveFopen(const Token& d) {
     } else {
         unexpected(mode, "read, write or append after the file name of #fopen");
     }
-    auto sym = std::make_shared<Symbol>();
+    auto sym = newSymbol();
     sym->value = f;
     sym->declaredAt = locationOf(name);
     scopes_.bind(0, name.symbol, std::move(sym)); // file identifiers are global, as in POV-Ray
@@ -322,7 +322,10 @@ void Interpreter::directiveWrite(const Token& d) {
             put(formatG(n.v[0]), at);
         } else {
             std::string s = "<";
-            for (int i = 0; i < n.size; ++i) s += (i ? "," : "") + formatG(n.v[i]);
+            for (int i = 0; i < n.size; ++i) {
+                if (i) s += ',';
+                s += formatG(n.v[i]);
+            }
             put(s + "> ", at);
         }
     }

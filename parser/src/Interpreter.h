@@ -3,6 +3,7 @@
 // executed inside the token fetch, as POV-Ray does, so they may appear anywhere between tokens;
 // but loops and macro calls jump within the cached token vectors instead of re-reading text.
 #include "SourceCache.h"
+#include "SymbolPool.h"
 #include "SymbolTable.h"
 #include "Value.h"
 
@@ -50,7 +51,14 @@ public:
 
     // ---- symbols ----
     std::shared_ptr<Symbol> lookup(std::uint32_t name) const;
-    std::shared_ptr<Symbol> lookupChecked(const Token& ident);
+    // The innermost binding, without taking a share of it: valid until the next change of
+    // the tables (a declaration, a macro call or its end).
+    Symbol* findSymbol(std::uint32_t name) const {
+        const std::shared_ptr<Symbol>* s = scopes_.find(name);
+        return s ? s->get() : nullptr;
+    }
+    // The binding itself (errors for undeclared or unsupported identifiers); the same validity.
+    const std::shared_ptr<Symbol>& lookupChecked(const Token& ident);
     Value valueOf(const Token& ident); // the identifier's value; array elements indexed by [..]
     // Reads "[i][j]..." for every dimension of the array named by `name`; returns the flat index.
     std::size_t parseArrayIndex(const Token& name, const ArrayValue& a);
@@ -162,9 +170,22 @@ private:
         std::vector<WriteBack> writeBacks = {};
     };
     void endMacroFrame(); // pops the current macro frame, writing element parameters back
+    // Frames come and go with every macro call; their block stacks are recycled through
+    // spareBlocks_ so that a macro with an #if in it does not allocate one per call.
     void pushFrame(const Frame& f) {
         frames_.push_back(f);
-        frames_.back().toks = sources_.file(f.file).tokens.data();
+        Frame& top = frames_.back();
+        top.toks = sources_.file(f.file).tokens.data();
+        if (!spareBlocks_.empty()) {
+            top.blocks = std::move(spareBlocks_.back());
+            spareBlocks_.pop_back();
+        }
+    }
+    void popFrame() {
+        Frame& top = frames_.back();
+        top.blocks.clear();
+        if (top.blocks.capacity()) spareBlocks_.push_back(std::move(top.blocks));
+        frames_.pop_back();
     }
 
     const Token& rawAt(std::size_t ahead = 0) const; // raw token in the current frame
@@ -220,6 +241,8 @@ private:
     Interner interner_;
     SourceCache sources_;
     std::vector<Frame> frames_;
+    std::vector<std::vector<Block>> spareBlocks_;
+    std::vector<std::shared_ptr<Symbol>> argStack_; // macro arguments being parsed (nested calls stack up)
     std::vector<Token> pushback_;
     SymbolTable scopes_;
     std::set<std::string> warningsShown_;

@@ -12,12 +12,18 @@ namespace pencil::sdl {
 
 class SymbolTable {
 public:
-    std::size_t depth() const { return scopes_.size(); }
-    void push() { scopes_.emplace_back(); }
+    std::size_t depth() const { return depth_; }
+    // A table's name list is kept when the table closes (cleared, not freed): a macro call
+    // opens and closes one, and would otherwise allocate it anew each time.
+    void push() {
+        if (depth_ == scopes_.size()) scopes_.emplace_back();
+        ++depth_;
+    }
     void popTo(std::size_t depth) {
-        while (scopes_.size() > depth) {
-            for (std::uint32_t id : scopes_.back()) bindings_[id].pop_back();
-            scopes_.pop_back();
+        while (depth_ > depth) {
+            std::vector<std::uint32_t>& names = scopes_[--depth_];
+            for (std::uint32_t id : names) bindings_[id].pop_back();
+            names.clear();
         }
     }
 
@@ -28,7 +34,7 @@ public:
     // The binding in the innermost table, if the identifier has one there.
     const std::shared_ptr<Symbol>* findInCurrent(std::uint32_t id) const {
         const std::shared_ptr<Symbol>* s = find(id);
-        return s && bindings_[id].back().scope + 1 == scopes_.size() ? s : nullptr;
+        return s && bindings_[id].back().scope + 1 == depth_ ? s : nullptr;
     }
     // Binds (or rebinds) id in table `scope` (0 = global, depth()-1 = innermost).
     void bind(std::size_t scope, std::uint32_t id, std::shared_ptr<Symbol> symbol) {
@@ -46,7 +52,7 @@ public:
         stack.insert(it, Binding{static_cast<std::uint32_t>(scope), std::move(symbol)});
         scopes_[scope].push_back(id);
     }
-    void bindCurrent(std::uint32_t id, std::shared_ptr<Symbol> symbol) { bind(scopes_.size() - 1, id, std::move(symbol)); }
+    void bindCurrent(std::uint32_t id, std::shared_ptr<Symbol> symbol) { bind(depth_ - 1, id, std::move(symbol)); }
     // #undef: drops the innermost binding.
     bool unbindInnermost(std::uint32_t id) {
         if (id >= bindings_.size() || bindings_[id].empty()) return false;
@@ -71,7 +77,8 @@ private:
         std::shared_ptr<Symbol> symbol;
     };
     std::vector<std::vector<Binding>> bindings_;    // by identifier
-    std::vector<std::vector<std::uint32_t>> scopes_; // identifiers bound in each table
+    std::vector<std::vector<std::uint32_t>> scopes_; // identifiers bound in each table (the first depth_ open)
+    std::size_t depth_ = 0;
 };
 
 } // namespace pencil::sdl

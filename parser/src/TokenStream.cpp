@@ -23,7 +23,7 @@ bool Interpreter::frameEnded() {
     if (f.kind != Frame::File || frames_.size() == 1) return false;
     if (!f.blocks.empty()) error(f.blocks.back().where, "missing #end for this directive before the end of the file");
     scopes_.popTo(f.scopeDepth);
-    frames_.pop_back();
+    popFrame();
     --includeDepth_;
     return true;
 }
@@ -52,13 +52,18 @@ Token Interpreter::next() {
             pushback_.pop_back();
             return t;
         }
+        Frame& f = frames_.back();
+        // The common case in place: a plain token of the current frame, not copied twice.
+        if (f.pos < f.end && f.toks[f.pos].kind != TokenKind::Directive &&
+            (f.toks[f.pos].kind != TokenKind::Identifier || !functionArgs_.empty()))
+            return f.toks[f.pos++];
         Token t = rawNext();
         if (t.kind == TokenKind::Directive) {
             runDirective(t);
             continue;
         }
         if (t.kind == TokenKind::Identifier && functionArgs_.empty()) {
-            if (auto sym = lookup(t.symbol)) {
+            if (Symbol* sym = findSymbol(t.symbol)) {
                 if (auto* m = std::get_if<std::shared_ptr<const MacroDef>>(&sym->value)) {
                     auto keep = *m; // the call may redefine the macro
                     invokeMacro(t, *keep);
@@ -456,7 +461,7 @@ void Interpreter::directiveEnd(const Token& d) {
     case Block::For: {
         b.endPos = f.pos;
         checkIterations(b);
-        auto sym = lookup(b.forVar);
+        Symbol* sym = findSymbol(b.forVar);
         auto* n = sym ? std::get_if<Numeric>(&sym->value) : nullptr;
         if (!n || !n->isFloat()) error(b.where, "the #for loop variable is no longer a float");
         double v = n->v[0] + b.forStep;
@@ -508,14 +513,22 @@ void Interpreter::endMacroFrame() {
     for (auto& wb : f.writeBacks)
         if (wb.index < wb.array->elements.size()) wb.array->elements[wb.index] = wb.parameter->value;
     scopes_.popTo(f.scopeDepth);
-    frames_.pop_back();
+    popFrame();
     --macroDepth_;
 }
 
 void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
     Token lp = next();
     if (!lp.is(Punct::LParen)) unexpected(lp, ("'(' to call the macro '" + spelling(name) + "'").c_str());
-    std::vector<std::shared_ptr<Symbol>> args;
+    // The arguments stack up on argStack_ (an argument may call a macro itself) and are
+    // bound once all are read.
+    const std::size_t base = argStack_.size();
+    struct Unstack { // on every way out, errors included
+        std::vector<std::shared_ptr<Symbol>>& stack;
+        std::size_t base;
+        ~Unstack() { stack.resize(base); }
+    } unstack{argStack_, base};
+    auto argCount = [&] { return argStack_.size() - base; };
     std::vector<Frame::WriteBack> pendingWriteBacks;
     if (!accept(Punct::RParen)) {
         for (;;) {
@@ -526,7 +539,7 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
                     sym && !std::holds_alternative<std::shared_ptr<const MacroDef>>(sym->value) &&
                     !std::holds_alternative<std::shared_ptr<const FunctionDef>>(sym->value)) {
                     rawNext();
-                    args.push_back(sym);
+                    argStack_.push_back(std::move(sym));
                     goto separator;
                 }
             }
@@ -541,7 +554,7 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
                     Value element = keep->elements[index];
                     if (std::holds_alternative<std::monostate>(element))
                         error(arrayName, "array element of '" + spelling(arrayName) + "' used before it was initialised");
-                    auto s = std::make_shared<Symbol>();
+                    auto s = newSymbol();
                     s->declaredAt = locationOf(name);
                     if (lookahead().is(Punct::Comma) || lookahead().is(Punct::RParen)) {
                         s->value = element;
@@ -553,15 +566,15 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
                     } else {
                         s->value = element;
                     }
-                    args.push_back(std::move(s));
+                    argStack_.push_back(std::move(s));
                     goto separator;
                 }
             }
             {
-                auto s = std::make_shared<Symbol>();
+                auto s = newSymbol();
                 s->value = parseRValue();
                 s->declaredAt = locationOf(name);
-                args.push_back(std::move(s));
+                argStack_.push_back(std::move(s));
             }
         separator:
             if (accept(Punct::RParen)) break;
@@ -569,17 +582,18 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
             if (lookahead().kind == TokenKind::EndOfInput) unexpected(lookahead(), "')' to end the macro arguments");
         }
     }
-    if (args.size() != m.params.size())
+    const std::size_t given = argCount();
+    if (given != m.params.size())
         error(name, "macro '" + spelling(name) + "' takes " + std::to_string(m.params.size()) + " parameter" +
-                        (m.params.size() == 1 ? "" : "s") + " but " + std::to_string(args.size()) +
-                        (args.size() == 1 ? " was" : " were") + " given (declared at " + m.where.str() + ")");
+                        (m.params.size() == 1 ? "" : "s") + " but " + std::to_string(given) +
+                        (given == 1 ? " was" : " were") + " given (declared at " + m.where.str() + ")");
     if (macroDepth_ + 1 > options_.maxMacroDepth)
         error(name, "macro calls nested deeper than " + std::to_string(options_.maxMacroDepth) +
                         " (runaway recursion?)");
     Frame fr{Frame::Macro, m.file, m.bodyBegin, m.bodyEnd + 1, {}, name, true, name.symbol, scopes_.depth()};
     scopes_.push();
     for (std::size_t i = 0; i < m.params.size(); ++i)
-        if (i < args.size() && args[i]) scopes_.bindCurrent(m.params[i], args[i]);
+        if (argStack_[base + i]) scopes_.bindCurrent(m.params[i], std::move(argStack_[base + i]));
     pushFrame(fr);
     frames_.back().writeBacks = std::move(pendingWriteBacks);
     ++macroDepth_;
