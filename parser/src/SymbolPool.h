@@ -66,6 +66,22 @@ template <class T> struct PoolAllocator {
     template <class U> bool operator==(const PoolAllocator<U>&) const { return true; }
 };
 
-inline std::shared_ptr<Symbol> newSymbol() { return std::allocate_shared<Symbol>(PoolAllocator<Symbol>{}); }
+// Under AddressSanitizer symbols come from malloc, so that a symbol used after it was dropped is
+// still caught (a free list would hand its block straight to the next symbol).
+#if defined(__SANITIZE_ADDRESS__)
+#define PENCIL_SYMBOLS_FROM_MALLOC 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PENCIL_SYMBOLS_FROM_MALLOC 1
+#endif
+#endif
+
+inline std::shared_ptr<Symbol> newSymbol() {
+#ifdef PENCIL_SYMBOLS_FROM_MALLOC
+    return std::make_shared<Symbol>();
+#else
+    return std::allocate_shared<Symbol>(PoolAllocator<Symbol>{});
+#endif
+}
 
 } // namespace pencil::sdl
