@@ -38,7 +38,8 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a camera modifier or '}'");
         switch (outsidePigment(t.keyword)) {
-        case kw_perspective: break;
+        case kw_perspective: cam->orthographic = false; break;
+        case kw_orthographic: cam->orthographic = true; break;
         case kw_cylinder:
             unsupported(t, "cylinder camera");
             parseFloat();
@@ -51,8 +52,15 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         case kw_sky: sky = parseVector3(); break;
         case kw_angle: {
             Token at = lookahead();
+            // An orthographic camera's angle is optional (POV-Ray's Allow_Float(0.0)).
+            if (cam->orthographic && !startsNumericValue(*this, at)) {
+                angle = 0.0;
+                break;
+            }
             angle = parseFloat();
-            if (*angle <= 0.0 || *angle >= 180.0) error(at, "perspective camera angle must lie in (0, 180)");
+            if (cam->orthographic ? (*angle < 0.0 || *angle >= 180.0) : (*angle <= 0.0 || *angle >= 180.0))
+                error(at, std::string(cam->orthographic ? "orthographic" : "perspective") + " camera angle must lie in " +
+                              (cam->orthographic ? "[0, 180)" : "(0, 180)"));
             break;
         }
         case kw_unsupported:
@@ -66,7 +74,7 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
     (void)any;
     if (right) cam->right = *right;
     if (direction) cam->direction = *direction;
-    if (angle) {
+    if (angle && *angle > 0.0) {
         double len = cam->right.norm() / (2.0 * std::tan(*angle * M_PI / 360.0));
         cam->direction = cam->direction.normalized() * len;
     }
@@ -90,6 +98,16 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         cam->direction = d * dl;
         cam->right = r * (handed > 0 ? rl : -rl);
         cam->up = u * ul;
+        cam->lookAt = *lookAt;
+    }
+    // POV-Ray sizes an orthographic view to cover what the perspective one would at the
+    // look_at distance, unless up or right were given without an angle.
+    if (cam->orthographic && ((!up && !right) || angle)) {
+        double k1 = (cam->lookAt - cam->position).norm(), k2 = cam->direction.norm();
+        if (k1 > 1e-10 && k2 > 1e-10) {
+            cam->right *= k1 / k2;
+            cam->up *= k1 / k2;
+        }
     }
     if (!transforms.isIdentity()) {
         cam->position = transforms.point(cam->position);

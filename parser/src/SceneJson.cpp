@@ -286,7 +286,7 @@ void writeSceneJson(std::ostream& out, const Scene& scene) {
     j.begin('{');
     j.key("camera");
     j.begin('{');
-    j.field("type", std::string("perspective"));
+    j.field("type", std::string(scene.camera.orthographic ? "orthographic" : "perspective"));
     j.vec("location", scene.camera.position);
     j.vec("direction", scene.camera.direction);
     j.vec("up", scene.camera.up);
@@ -366,7 +366,7 @@ void writeSceneSummary(std::ostream& out, const Scene& scene) {
     out << "scene    " << scene.sourceFile;
     if (scene.headerWidth && scene.headerHeight) out << "  (header size " << *scene.headerWidth << "x" << *scene.headerHeight << ")";
     out << "\n";
-    out << "camera   location " << v3(scene.camera.position) << "  direction " << v3(scene.camera.direction)
+    out << "camera   " << (scene.camera.orthographic ? "orthographic  " : "") << "location " << v3(scene.camera.position) << "  direction " << v3(scene.camera.direction)
         << "\n         up " << v3(scene.camera.up) << "  right " << v3(scene.camera.right) << "\n";
     std::map<std::string, int> lightKinds;
     for (const auto& l : scene.lights) ++lightKinds[lightType(l)];

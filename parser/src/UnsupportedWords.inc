@@ -140,7 +140,6 @@
 "omnimax",
 "orient",
 "orientation",
-"orthographic",
 "ovus",
 "panoramic",
 "parametric",

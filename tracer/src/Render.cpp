@@ -145,6 +145,9 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
     auto cameraRay = [&](int px, int py) {
         double x0 = (px + 0.5) / fb.width - 0.5;
         double y0 = 0.5 - (py + 0.5) / fb.height;
+        // CreateCameraRay: a pinhole's rays fan out from the location; an orthographic
+        // camera's run parallel from points of the image plane through it.
+        if (cam.orthographic) return exact::Ray{cam.position + x0 * cam.right + y0 * cam.up, cam.direction.normalized()};
         return exact::Ray{cam.position, (cam.direction + x0 * cam.right + y0 * cam.up).normalized()};
     };
     auto store = [&](int px, int py, const Rgb& colour, const Rgb& error) {

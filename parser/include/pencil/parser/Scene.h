@@ -212,11 +212,14 @@ struct LightSource {
 // Perspective camera after all modifiers (POV-Ray's order) have been applied.
 struct Camera {
     SourceLocation location;
+    // Orthographic: every ray runs along `direction`, from position + x right + y up.
+    bool orthographic = false;
     Vec3 position = Vec3::Zero();
     Vec3 direction = Vec3::UnitZ();
     Vec3 up = Vec3::UnitY();
     Vec3 right = Vec3(1.33, 0, 0);
     Vec3 sky = Vec3::UnitY();
+    Vec3 lookAt = Vec3::UnitZ(); // kept for a camera copied from an identifier (orthographic sizing)
 };
 
 // fog { }: fog_type 1 (constant) or 2 (ground fog, its density 1 / (1 + h^2) above fog_offset
