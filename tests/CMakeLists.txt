@@ -10,6 +10,7 @@ add_executable(unit_tests
   unit/TransformTest.cpp
   unit/ErrorTest.cpp
   unit/QuadricTest.cpp
+  unit/PolynomialTest.cpp
   unit/TracerTest.cpp
   unit/SystemMatrixTest.cpp
   unit/PencilTest.cpp

@@ -7,6 +7,7 @@ add_library(pencil_tracer
   src/ParaxialHit.cpp
   src/PencilTracer.cpp
   src/PencilVolume.cpp
+  src/Polynomial.cpp
   src/Primitive.cpp
   src/Quadric.cpp
   src/Render.cpp

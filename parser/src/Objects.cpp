@@ -51,6 +51,7 @@ ObjectKind kindOf(Keyword k) {
     case kw_cylinder: return ObjectKind::Cylinder;
     case kw_cone: return ObjectKind::Cone;
     case kw_quadric: return ObjectKind::Quadric;
+    case kw_torus: return ObjectKind::Torus;
     case kw_union: return ObjectKind::Union;
     case kw_merge: return ObjectKind::Merge;
     case kw_intersection: return ObjectKind::Intersection;
@@ -224,6 +225,14 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             node->object.shape = c;
             break;
         }
+        case kw_torus: {
+            TorusShape s;
+            s.major = parseFloat();
+            comma();
+            s.minor = parseFloat();
+            node->object.shape = s;
+            break;
+        }
         case kw_cone: {
             ConeShape c;
             c.base = parseVector3();
@@ -327,7 +336,8 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             else error(t, "'open' applies only to cylinders and cones");
             break;
         case kw_sturm:
-            if (node->object.kind != ObjectKind::Quadric) error(t, "'sturm' does not apply to this object");
+            if (auto* s = std::get_if<TorusShape>(&node->object.shape)) s->sturm = true;
+            else if (node->object.kind != ObjectKind::Quadric) error(t, "'sturm' does not apply to this object");
             break; // a quadric is solved in closed form either way
         case kw_split_union:
             if (node->object.kind != ObjectKind::Union) error(t, "'split_union' applies only to unions");
@@ -413,6 +423,9 @@ Bounds worldBounds(const ObjectNode& n) {
         } else if (auto* c = std::get_if<CylinderShape>(&o.shape)) {
             Vec3 r = Vec3::Constant(c->radius);
             b = transformBox(c->base.cwiseMin(c->cap) - r, c->base.cwiseMax(c->cap) + r, o.transform);
+        } else if (auto* t = std::get_if<TorusShape>(&o.shape)) {
+            double r = t->major + t->minor; // POV-Ray's Torus::Compute_BBox
+            b = transformBox(Vec3(-r, -t->minor, -r), Vec3(r, t->minor, r), o.transform);
         } else if (auto* k = std::get_if<ConeShape>(&o.shape)) {
             Vec3 r = Vec3::Constant(std::max(std::abs(k->baseRadius), std::abs(k->capRadius)));
             b = transformBox(k->base.cwiseMin(k->cap) - r, k->base.cwiseMax(k->cap) + r, o.transform);

@@ -208,6 +208,10 @@ void writeObject(Json& j, const Object& o) {
                 j.vec("cap", s.cap);
                 j.field("radius", s.radius);
                 j.field("open", s.open);
+            } else if constexpr (std::is_same_v<S, TorusShape>) {
+                j.field("major", s.major);
+                j.field("minor", s.minor);
+                j.field("sturm", s.sturm);
             } else if constexpr (std::is_same_v<S, ConeShape>) {
                 j.vec("base", s.base);
                 j.field("base_radius", s.baseRadius);

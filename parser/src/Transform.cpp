@@ -98,6 +98,7 @@ const char* keywordOf(ObjectKind kind) {
     case ObjectKind::Plane: return "plane";
     case ObjectKind::Box: return "box";
     case ObjectKind::Cylinder: return "cylinder";
+    case ObjectKind::Torus: return "torus";
     case ObjectKind::Cone: return "cone";
     case ObjectKind::Quadric: return "quadric";
     case ObjectKind::Union: return "union";

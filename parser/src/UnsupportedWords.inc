@@ -210,7 +210,6 @@
 "tiling",
 "tolerance",
 "toroidal",
-"torus",
 "trace",
 "translucency",
 "triangle",

@@ -70,11 +70,11 @@ TEST_CASE("string escapes", "[lexer]") {
 TEST_CASE("keywords, unsupported reserved words and identifiers are told apart", "[lexer]") {
     Interner in;
     SourceFile f;
-    auto t = lex("sphere torus Sphere my_id2", in, f);
+    auto t = lex("sphere lathe Sphere my_id2", in, f);
     CHECK(t[0].is(kw_sphere));
     CHECK(t[1].kind == TokenKind::Keyword);
     CHECK(t[1].keyword == kw_unsupported);
-    CHECK(in.name(t[1].symbol) == "torus");
+    CHECK(in.name(t[1].symbol) == "lathe");
     CHECK(t[2].kind == TokenKind::Identifier); // keywords are case-sensitive
     CHECK(t[3].kind == TokenKind::Identifier);
 }

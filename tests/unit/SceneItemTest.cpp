@@ -126,14 +126,14 @@ TEST_CASE("global settings and background", "[scene]") {
 }
 
 TEST_CASE("unsupported features are errors unless skipped", "[scene][unsupported]") {
-    CHECK(errorOf("#version 3.7;\ntorus { 1, 0.2 }\n").find("test.pov:2:1: error: unsupported feature 'torus'") == 0);
+    CHECK(errorOf("#version 3.7;\nlathe { linear_spline 2, <0, 0>, <1, 1> }\n").find("test.pov:2:1: error: unsupported feature 'lathe'") == 0);
     CHECK(errorOf("#version 3.7;\nsphere { 0, 1 normal { bumps 0.5 } }\n")
               .find("test.pov:2:15: error: unsupported feature 'normal'") == 0);
     ParseOptions skip;
     skip.skipUnsupported = true;
-    auto p = parseText("torus { 1, 0.2 }\nsphere { 0, 1 normal { bumps 0.5 } }\n", skip);
+    auto p = parseText("lathe { linear_spline 2, <0, 0>, <1, 1> }\nsphere { 0, 1 normal { bumps 0.5 } }\n", skip);
     CHECK(p.scene.objects.size() == 1);
-    CHECK(p.output.find("warning: unsupported feature 'torus' left out") != std::string::npos);
+    CHECK(p.output.find("warning: unsupported feature 'lathe' left out") != std::string::npos);
 }
 
 TEST_CASE("a declared material with an unsupported feature fails only where used", "[scene][unsupported]") {

@@ -2,6 +2,8 @@
 // planes.cpp, boxes.cpp, cones.cpp, quadrics.cpp, csg.cpp) so that grazing hits agree.
 #include "Primitive.h"
 
+#include "Polynomial.h"
+
 #include <cmath>
 
 namespace pencil::exact {
@@ -138,6 +140,68 @@ void intersectCone(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
     }
 }
 
+// Torus::Test_Thick_Cylinder: does the ray (object space, unit direction) meet the thick
+// cylinder h1 <= y <= h2, r1 <= x^2 + z^2 <= r2 (squared radii) beyond EPSILON?
+bool thickCylinder(const Vec3& P, const Vec3& D, double h1, double h2, double r1, double r2) {
+    auto within = [&](double k) { return k > kEpsilon && k < kMaxDistance; };
+    if (std::abs(D.y()) < kEpsilon) {
+        if (P.y() < h1 || P.y() > h2) return false;
+    } else {
+        for (double h : {h2, h1}) { // the cap plane, then the base plane
+            double k = (h - P.y()) / D.y();
+            double u = P.x() + k * D.x(), v = P.z() + k * D.z();
+            double r = u * u + v * v;
+            if (within(k) && r >= r1 && r <= r2) return true;
+        }
+    }
+    double a = D.x() * D.x() + D.z() * D.z();
+    if (a <= kEpsilon) return false;
+    double b = P.x() * D.x() + P.z() * D.z();
+    for (double rr : {r2, r1}) { // the outer wall, then the inner one
+        double d = b * b - a * (P.x() * P.x() + P.z() * P.z() - rr);
+        if (d < 0.0) continue;
+        d = std::sqrt(d);
+        for (double k : {(-b + d) / a, (-b - d) / a}) {
+            double h = P.y() + k * D.y();
+            if (within(k) && h >= h1 && h <= h2) return true;
+        }
+    }
+    return false;
+}
+
+// Torus::Intersect and All_Intersections: the quartic of the ray in object space, its origin
+// first moved to the bounding sphere (radius R + 2r) for precision; roots to 1e-4 (the root at
+// the origin dropped), depths beyond 1e-4.
+void intersectTorus(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
+    constexpr double kTorusTolerance = 1e-4;
+    Vec3 P = objectPoint(p.transform, ray.origin);
+    Vec3 D = objectVector(p.transform, ray.direction);
+    const double len = D.norm();
+    D /= len;
+    const double R = p.radius, r = p.minorRadius;
+    const double inner = R < r ? 0.0 : (R - r) * (R - r), outer = (R + r) * (R + r);
+    if (!thickCylinder(P, D, -r, r, inner, outer)) return;
+    const double sphere = R + 2.0 * r;
+    double closer = 0.0;
+    const double dist2 = P.squaredNorm();
+    if (dist2 > sphere * sphere) {
+        closer = std::sqrt(dist2) - sphere;
+        P += closer * D;
+    }
+    const double R2 = R * R, r2 = r * r;
+    const double Py2 = P.y() * P.y(), Dy2 = D.y() * D.y(), PDy2 = P.y() * D.y();
+    const double k1 = P.x() * P.x() + P.z() * P.z() + Py2 - R2 - r2;
+    const double k2 = P.x() * D.x() + P.z() * D.z() + PDy2;
+    const double c[5] = {1.0, 4.0 * k2, 2.0 * (k1 + 2.0 * (k2 * k2 + R2 * Dy2)), 4.0 * (k2 * k1 + 2.0 * R2 * PDy2),
+                         k1 * k1 + 4.0 * R2 * (Py2 - r2)};
+    double roots[4];
+    int n = solvePolynomial(4, c, roots, p.sturm, kTorusTolerance);
+    while (n--) {
+        const double depth = (roots[n] + closer) / len;
+        if (depth > kTorusTolerance && depth < kMaxDistance) push(p, out, depth, ray.origin + depth * ray.direction, 0);
+    }
+}
+
 } // namespace
 
 void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& tests) const {
@@ -170,6 +234,7 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
         return;
     }
     case PrimitiveKind::Box: intersectBox(*this, ray, out); return;
+    case PrimitiveKind::Torus: intersectTorus(*this, ray, out); return;
     case PrimitiveKind::Cone:
     case PrimitiveKind::Cylinder: intersectCone(*this, ray, out); return;
     case PrimitiveKind::Quadric: {
@@ -261,6 +326,12 @@ bool Primitive::inside(const Vec3& point) const {
         break;
     }
     case PrimitiveKind::Quadric: in = quadric.value(point) < kEpsilon; break;
+    case PrimitiveKind::Torus: {
+        Vec3 q = objectPoint(transform, point);
+        double w = std::sqrt(q.x() * q.x() + q.z() * q.z()) - radius;
+        in = q.y() * q.y() + w * w <= minorRadius * minorRadius;
+        break;
+    }
     case PrimitiveKind::Union:
     case PrimitiveKind::Merge:
         for (const Primitive* c : children)
@@ -304,6 +375,12 @@ Vec3 Primitive::normalAt(const Hit& hit) const {
         return worldNormal(transform, q);
     }
     case PrimitiveKind::Quadric: return quadric.gradient(hit.point).normalized();
+    case PrimitiveKind::Torus: { // from the nearest point of the major circle
+        Vec3 q = objectPoint(transform, hit.point);
+        double w = std::sqrt(q.x() * q.x() + q.z() * q.z());
+        Vec3 m = w > kEpsilon ? Vec3(radius * q.x() / w, 0.0, radius * q.z() / w) : Vec3::Zero();
+        return worldNormal(transform, q - m);
+    }
     default: return Vec3::UnitY();
     }
 }

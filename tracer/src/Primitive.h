@@ -57,7 +57,7 @@ struct Hit {
     int part = 0; // which face: box side, cone side/base/cap
 };
 
-enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Union, Merge, Intersection };
+enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Torus, Union, Merge, Intersection };
 
 struct Primitive {
     PrimitiveKind kind = PrimitiveKind::Sphere;
@@ -80,6 +80,8 @@ struct Primitive {
     Vec3 normal;           // plane: unit world normal
     double planeD = 0;     // plane: n.x + d = 0
     Quadric quadric;       // quadric: world coefficients
+    double minorRadius = 0; // torus: `radius` is the major radius, both in object space
+    bool sturm = false;     // torus: roots by Sturm sequences
     bool transformed = false;
     Transform transform;   // object (or canonical) space -> world
 

@@ -137,6 +137,13 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
         }
         p.bounds = transformedBox(Vec3(-1, -1, p.kind == PrimitiveKind::Cone ? p.coneDist : 0.0), Vec3(1, 1, 1),
                                   p.transform);
+    } else if (auto* tr = std::get_if<TorusShape>(&o.shape)) {
+        p.kind = PrimitiveKind::Torus;
+        p.radius = tr->major;
+        p.minorRadius = tr->minor;
+        p.sturm = tr->sturm;
+        const double r = tr->major + tr->minor;
+        p.bounds = transformedBox(Vec3(-r, -tr->minor, -r), Vec3(r, tr->minor, r), T);
     } else if (auto* qd = std::get_if<QuadricShape>(&o.shape)) {
         p.kind = PrimitiveKind::Quadric;
         p.quadric = Quadric::fromPovCoefficients(qd->coefficients).transformed(T);

@@ -149,7 +149,7 @@ struct Texture {
     bool opaque() const;
 };
 
-enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Union, Merge, Intersection, Difference };
+enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Torus, Union, Merge, Intersection, Difference };
 const char* keywordOf(ObjectKind kind); // the POV-Ray keyword: "sphere", "union", ...
 
 struct SphereShape {
@@ -177,9 +177,15 @@ struct ConeShape {
 struct QuadricShape {
     double coefficients[10] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
 };
+// torus { major, minor }: the circle of radius `major` in the x-z plane about the y axis, swept
+// by a circle of radius `minor`. `sturm`: roots by Sturm sequences instead of Ferrari's formula.
+struct TorusShape {
+    double major = 1.0, minor = 0.25;
+    bool sturm = false;
+};
 struct CsgShape {};
 
-using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, CsgShape>;
+using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, TorusShape, CsgShape>;
 
 struct Object {
     ObjectKind kind = ObjectKind::Sphere;
