@@ -243,6 +243,7 @@ bool isObjectKeyword(Keyword k) {
     case kw_cylinder:
     case kw_cone:
     case kw_torus:
+    case kw_disc:
     case kw_quadric:
     case kw_union:
     case kw_intersection:

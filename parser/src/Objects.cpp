@@ -52,6 +52,7 @@ ObjectKind kindOf(Keyword k) {
     case kw_cone: return ObjectKind::Cone;
     case kw_quadric: return ObjectKind::Quadric;
     case kw_torus: return ObjectKind::Torus;
+    case kw_disc: return ObjectKind::Disc;
     case kw_union: return ObjectKind::Union;
     case kw_merge: return ObjectKind::Merge;
     case kw_intersection: return ObjectKind::Intersection;
@@ -223,6 +224,21 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             c.radius = parseFloat();
             if ((c.cap - c.base).norm() == 0.0) error(at, "cylinder with identical base and cap points");
             node->object.shape = c;
+            break;
+        }
+        case kw_disc: {
+            DiscShape d;
+            d.centre = parseVector3();
+            comma();
+            Token at = lookahead();
+            d.normal = parseVector3();
+            if (d.normal.norm() == 0.0) error(at, "disc normal is a zero vector");
+            d.normal.normalize();
+            comma();
+            d.radius = parseFloat();
+            comma();
+            if (startsNumericValue(*this, lookahead())) d.holeRadius = parseFloat();
+            node->object.shape = d;
             break;
         }
         case kw_torus: {
@@ -423,6 +439,10 @@ Bounds worldBounds(const ObjectNode& n) {
         } else if (auto* c = std::get_if<CylinderShape>(&o.shape)) {
             Vec3 r = Vec3::Constant(c->radius);
             b = transformBox(c->base.cwiseMin(c->cap) - r, c->base.cwiseMax(c->cap) + r, o.transform);
+        } else if (auto* d = std::get_if<DiscShape>(&o.shape)) {
+            // The disc's own frame box (Disc::Compute_BBox: 1e-3 thick), as POV-Ray bounds it.
+            b = transformBox(Vec3(-d->radius, -d->radius, -1e-3), Vec3(d->radius, d->radius, 1e-3),
+                             d->frame().then(o.transform));
         } else if (auto* t = std::get_if<TorusShape>(&o.shape)) {
             double r = t->major + t->minor; // POV-Ray's Torus::Compute_BBox
             b = transformBox(Vec3(-r, -t->minor, -r), Vec3(r, t->minor, r), o.transform);

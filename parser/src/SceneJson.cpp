@@ -208,6 +208,11 @@ void writeObject(Json& j, const Object& o) {
                 j.vec("cap", s.cap);
                 j.field("radius", s.radius);
                 j.field("open", s.open);
+            } else if constexpr (std::is_same_v<S, DiscShape>) {
+                j.vec("center", s.centre);
+                j.vec("normal", s.normal);
+                j.field("radius", s.radius);
+                j.field("hole_radius", s.holeRadius);
             } else if constexpr (std::is_same_v<S, TorusShape>) {
                 j.field("major", s.major);
                 j.field("minor", s.minor);

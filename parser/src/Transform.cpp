@@ -99,6 +99,7 @@ const char* keywordOf(ObjectKind kind) {
     case ObjectKind::Box: return "box";
     case ObjectKind::Cylinder: return "cylinder";
     case ObjectKind::Torus: return "torus";
+    case ObjectKind::Disc: return "disc";
     case ObjectKind::Cone: return "cone";
     case ObjectKind::Quadric: return "quadric";
     case ObjectKind::Union: return "union";
@@ -107,6 +108,21 @@ const char* keywordOf(ObjectKind kind) {
     case ObjectKind::Difference: return "difference";
     }
     return "?";
+}
+
+Transform DiscShape::frame() const {
+    // Any right-handed frame with z along the normal: the annulus is symmetric about it.
+    Vec3 a = normal.normalized();
+    Vec3 helper = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    Vec3 u = a.cross(helper).normalized();
+    Vec3 v = a.cross(u);
+    Transform t;
+    t.matrix.block<3, 1>(0, 0) = u;
+    t.matrix.block<3, 1>(0, 1) = v;
+    t.matrix.block<3, 1>(0, 2) = a;
+    t.matrix.block<3, 1>(0, 3) = centre;
+    t.inverse = t.matrix.inverse();
+    return t;
 }
 
 } // namespace pencil

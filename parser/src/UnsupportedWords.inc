@@ -51,7 +51,6 @@
 "density_file",
 "density_map",
 "df3",
-"disc",
 "dispersion",
 "dispersion_samples",
 "dist_exp",

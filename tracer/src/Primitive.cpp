@@ -235,6 +235,20 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
     }
     case PrimitiveKind::Box: intersectBox(*this, ray, out); return;
     case PrimitiveKind::Torus: intersectTorus(*this, ray, out); return;
+    case PrimitiveKind::Disc: {
+        // Disc::Intersect: z = 0 in disc space with a unit direction, depth beyond 1e-6.
+        Vec3 P = objectPoint(transform, ray.origin), D = objectVector(transform, ray.direction);
+        const double len = D.norm();
+        D /= len;
+        if (std::abs(D.z()) <= kEpsilon) return;
+        const double t = -P.z() / D.z();
+        if (t < 0.0) return;
+        const double u = P.x() + t * D.x(), v = P.y() + t * D.y(), r2 = u * u + v * v;
+        if (r2 < hole2 || r2 > outer2) return;
+        const double depth = t / len;
+        if (depth > kDepthTolerance && depth < kMaxDistance) push(*this, out, depth, ray.origin + depth * ray.direction, 0);
+        return;
+    }
     case PrimitiveKind::Cone:
     case PrimitiveKind::Cylinder: intersectCone(*this, ray, out); return;
     case PrimitiveKind::Quadric: {
@@ -326,6 +340,7 @@ bool Primitive::inside(const Vec3& point) const {
         break;
     }
     case PrimitiveKind::Quadric: in = quadric.value(point) < kEpsilon; break;
+    case PrimitiveKind::Disc: in = objectPoint(transform, point).z() < 0.0; break; // below its plane
     case PrimitiveKind::Torus: {
         Vec3 q = objectPoint(transform, point);
         double w = std::sqrt(q.x() * q.x() + q.z() * q.z()) - radius;
@@ -375,6 +390,7 @@ Vec3 Primitive::normalAt(const Hit& hit) const {
         return worldNormal(transform, q);
     }
     case PrimitiveKind::Quadric: return quadric.gradient(hit.point).normalized();
+    case PrimitiveKind::Disc: return worldNormal(transform, Vec3::UnitZ());
     case PrimitiveKind::Torus: { // from the nearest point of the major circle
         Vec3 q = objectPoint(transform, hit.point);
         double w = std::sqrt(q.x() * q.x() + q.z() * q.z());

@@ -57,7 +57,7 @@ struct Hit {
     int part = 0; // which face: box side, cone side/base/cap
 };
 
-enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Torus, Union, Merge, Intersection };
+enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Torus, Disc, Union, Merge, Intersection };
 
 struct Primitive {
     PrimitiveKind kind = PrimitiveKind::Sphere;
@@ -82,6 +82,8 @@ struct Primitive {
     Quadric quadric;       // quadric: world coefficients
     double minorRadius = 0; // torus: `radius` is the major radius, both in object space
     bool sturm = false;     // torus: roots by Sturm sequences
+    double hole2 = 0;       // disc: squared hole and outer radii, in disc space (`transform`)
+    double outer2 = 0;
     bool transformed = false;
     Transform transform;   // object (or canonical) space -> world
 

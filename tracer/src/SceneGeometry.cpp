@@ -137,6 +137,12 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
         }
         p.bounds = transformedBox(Vec3(-1, -1, p.kind == PrimitiveKind::Cone ? p.coneDist : 0.0), Vec3(1, 1, 1),
                                   p.transform);
+    } else if (auto* dc = std::get_if<DiscShape>(&o.shape)) {
+        p.kind = PrimitiveKind::Disc;
+        p.transform = dc->frame().then(T);
+        p.hole2 = dc->holeRadius * dc->holeRadius;
+        p.outer2 = dc->radius * dc->radius;
+        p.bounds = transformedBox(Vec3(-dc->radius, -dc->radius, -1e-3), Vec3(dc->radius, dc->radius, 1e-3), p.transform);
     } else if (auto* tr = std::get_if<TorusShape>(&o.shape)) {
         p.kind = PrimitiveKind::Torus;
         p.radius = tr->major;

@@ -149,7 +149,7 @@ struct Texture {
     bool opaque() const;
 };
 
-enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Torus, Union, Merge, Intersection, Difference };
+enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Torus, Disc, Union, Merge, Intersection, Difference };
 const char* keywordOf(ObjectKind kind); // the POV-Ray keyword: "sphere", "union", ...
 
 struct SphereShape {
@@ -183,9 +183,17 @@ struct TorusShape {
     double major = 1.0, minor = 0.25;
     bool sturm = false;
 };
+// disc { centre, normal, radius [, hole_radius] }: the annulus hole_radius <= |x - centre| <=
+// radius in the plane through centre perpendicular to normal (normalised when parsed).
+struct DiscShape {
+    Vec3 centre = Vec3::Zero(), normal = Vec3::UnitZ();
+    double radius = 1.0, holeRadius = 0.0;
+    // Disc space (the disc in z = 0, centred at the origin) -> object space: rigid.
+    Transform frame() const;
+};
 struct CsgShape {};
 
-using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, TorusShape, CsgShape>;
+using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, TorusShape, DiscShape, CsgShape>;
 
 struct Object {
     ObjectKind kind = ObjectKind::Sphere;
