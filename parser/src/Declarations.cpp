@@ -244,6 +244,9 @@ bool isObjectKeyword(Keyword k) {
     case kw_cone:
     case kw_torus:
     case kw_disc:
+    case kw_cubic:
+    case kw_quartic:
+    case kw_poly:
     case kw_quadric:
     case kw_union:
     case kw_intersection:

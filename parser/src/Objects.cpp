@@ -37,9 +37,19 @@ void transformNode(ObjectNode& n, const Transform& t) {
         ensureUnique(child);
         transformNode(*child, t);
     }
+    // Linked bounds and clips are the same nodes (transformed once, as clips).
+    const bool linked = !n.boundedBy.empty() && n.boundedBy == n.clippedBy;
     for (auto& clip : n.clippedBy) {
         ensureUnique(clip);
         transformNode(*clip, t);
+    }
+    if (linked) {
+        n.boundedBy = n.clippedBy;
+    } else {
+        for (auto& bound : n.boundedBy) {
+            ensureUnique(bound);
+            transformNode(*bound, t);
+        }
     }
 }
 
@@ -53,6 +63,9 @@ ObjectKind kindOf(Keyword k) {
     case kw_quadric: return ObjectKind::Quadric;
     case kw_torus: return ObjectKind::Torus;
     case kw_disc: return ObjectKind::Disc;
+    case kw_cubic:
+    case kw_quartic:
+    case kw_poly: return ObjectKind::Poly;
     case kw_union: return ObjectKind::Union;
     case kw_merge: return ObjectKind::Merge;
     case kw_intersection: return ObjectKind::Intersection;
@@ -226,6 +239,36 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             node->object.shape = c;
             break;
         }
+        case kw_cubic:
+        case kw_quartic:
+        case kw_poly: {
+            PolyShape s;
+            if (kw.is(kw_poly)) {
+                Token at = lookahead();
+                double order = parseFloat();
+                comma();
+                if (order != 3.0 && order != 4.0) {
+                    unsupported(at, "poly of order " + std::to_string(static_cast<int>(order)) + " (orders 3 and 4 are)");
+                    order = 4.0;
+                }
+                s.order = static_cast<int>(order);
+            } else {
+                s.order = kw.is(kw_cubic) ? 3 : 4;
+            }
+            const std::size_t terms = static_cast<std::size_t>((s.order + 1) * (s.order + 2) * (s.order + 3) / 6);
+            Token open = expect(Punct::Less, ("'<' to begin the " + std::to_string(terms) + " coefficients").c_str());
+            ExpressionParser p(*this); // coefficients at the additive level, so that '>' closes the list
+            for (std::size_t i = 0; i < terms; ++i) {
+                Numeric c = p.additive();
+                if (!c.isFloat()) error(open, "polynomial coefficients must be floats");
+                s.coefficients.push_back(c.v[0]);
+                if (i + 1 < terms) accept(Punct::Comma);
+            }
+            accept(Punct::Comma);
+            expect(Punct::Greater, ("'>' after the " + std::to_string(terms) + " coefficients").c_str());
+            node->object.shape = std::move(s);
+            break;
+        }
         case kw_disc: {
             DiscShape d;
             d.centre = parseVector3();
@@ -353,6 +396,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             break;
         case kw_sturm:
             if (auto* s = std::get_if<TorusShape>(&node->object.shape)) s->sturm = true;
+            else if (auto* q = std::get_if<PolyShape>(&node->object.shape)) q->sturm = true;
             else if (node->object.kind != ObjectKind::Quadric) error(t, "'sturm' does not apply to this object");
             break; // a quadric is solved in closed form either way
         case kw_split_union:
@@ -364,8 +408,9 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             for (;;) {
                 Token c = next();
                 if (c.is(Punct::RBrace)) break;
-                if (c.is(kw_bounded_by)) {
-                    unsupported(c, "clipped_by { bounded_by }");
+                if (c.is(kw_bounded_by)) { // clip with the bounding objects
+                    if (!node->clippedBy.empty()) error(c, "cannot link clips with earlier clipped_by objects");
+                    node->clippedBy = node->boundedBy;
                     continue;
                 }
                 if (!isObjectStart(c)) unexpected(c, "an object in clipped_by");
@@ -379,15 +424,24 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             break;
         }
         case kw_bounded_by: {
-            // Only speeds POV-Ray up (its results are the same for valid bounds): parsed, then dropped.
-            warnOnce(t, "bounded_by is ignored (it only speeds up POV-Ray)");
+            // Kept (POV-Ray's Ray_In_Bound decides which rays test the object); a top-level
+            // object cheap to intersect drops it when it is placed, as POV-Ray does.
             Token bb = expect(Punct::LBrace, "after 'bounded_by'");
+            node->boundedAt = t;
             for (;;) {
                 Token c = next();
                 if (c.is(Punct::RBrace)) break;
-                if (c.is(kw_clipped_by)) continue;
+                if (c.is(kw_clipped_by)) { // bound by the clipping objects
+                    if (!node->boundedBy.empty()) error(c, "cannot link bounds with earlier bounded_by objects");
+                    node->boundedBy = node->clippedBy;
+                    continue;
+                }
                 if (!isObjectStart(c)) unexpected(c, "an object in bounded_by");
-                parseObject(c);
+                if (auto bound = parseObject(c)) {
+                    if (bound->depth + 1 > 1000) error(c, "objects nested deeper than 1000 levels");
+                    node->depth = std::max(node->depth, bound->depth + 1);
+                    node->boundedBy.push_back(bound);
+                }
             }
             (void)bb;
             break;

@@ -325,6 +325,7 @@ void Interpreter::collectUnsupported(const ObjectNode& node, UnsupportedList& ou
     if (node.light) out.insert(out.end(), node.light->unsupported.begin(), node.light->unsupported.end());
     for (const auto& c : node.children) collectUnsupported(*c, out);
     for (const auto& c : node.clippedBy) collectUnsupported(*c, out);
+    for (const auto& c : node.boundedBy) collectUnsupported(*c, out);
 }
 
 // Reports features outside the supported set at the place that uses them. Returns true when
@@ -355,6 +356,7 @@ std::shared_ptr<const Object> Interpreter::freeze(const ObjectNode& node,
     for (const auto& c : node.children)
         if (!c->light) o->children.push_back(freeze(*c, o->texture, o->interior));
     for (const auto& c : node.clippedBy) o->clippedBy.push_back(freeze(*c, o->texture, o->interior));
+    for (const auto& c : node.boundedBy) o->boundedBy.push_back(freeze(*c, o->texture, o->interior));
     return o;
 }
 
@@ -370,11 +372,25 @@ void Interpreter::addTopLevelObject(const std::shared_ptr<ObjectNode>& node, con
     reportUnsupported(list, at);
     collectLights(*node);
     if (node->light && node->children.empty()) return; // object { Light }
+    // Link_To_Frame: the bounding objects of an object cheap to intersect go, their box stays
+    // (CSG, quadrics without a clip to bound them, and quartics keep the objects).
+    std::shared_ptr<ObjectNode> placed = node;
+    if (!node->boundedBy.empty()) {
+        const Object& o = node->object;
+        const bool keeps = std::holds_alternative<CsgShape>(o.shape) ||
+                           (o.kind == ObjectKind::Quadric && node->clippedBy.empty());
+        if (!keeps) {
+            warnOnce(node->boundedAt, "bounded_by: only its bounding box is used on an object this cheap to "
+                                      "intersect (POV-Ray removes the bounding object)");
+            placed = std::make_shared<ObjectNode>(*node);
+            placed->object.boundShapesTested = false;
+        }
+    }
     auto defaultTex = std::make_shared<const Texture>(defaultTexture_->value);
     // Each top-level object gets an interior of its own, as in POV-Ray: the refraction stack
     // tells objects apart by their interiors.
     auto defaultInterior = std::make_shared<const Interior>();
-    scene_.objects.push_back(freeze(*node, defaultTex, defaultInterior));
+    scene_.objects.push_back(freeze(*placed, defaultTex, defaultInterior));
 }
 
 void Interpreter::parseStatement(const Token& t) {

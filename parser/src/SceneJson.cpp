@@ -208,6 +208,13 @@ void writeObject(Json& j, const Object& o) {
                 j.vec("cap", s.cap);
                 j.field("radius", s.radius);
                 j.field("open", s.open);
+            } else if constexpr (std::is_same_v<S, PolyShape>) {
+                j.field("order", static_cast<double>(s.order));
+                j.key("coefficients");
+                j.begin('[');
+                for (double c : s.coefficients) j.value(c);
+                j.end(']');
+                j.field("sturm", s.sturm);
             } else if constexpr (std::is_same_v<S, DiscShape>) {
                 j.vec("center", s.centre);
                 j.vec("normal", s.normal);
@@ -272,6 +279,12 @@ void writeObject(Json& j, const Object& o) {
         j.key("clipped_by");
         j.begin('[');
         for (const auto& c : o.clippedBy) writeObject(j, *c);
+        j.end(']');
+    }
+    if (!o.boundedBy.empty()) {
+        j.key("bounded_by");
+        j.begin('[');
+        for (const auto& c : o.boundedBy) writeObject(j, *c);
         j.end(']');
     }
     j.end('}');

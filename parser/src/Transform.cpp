@@ -100,6 +100,7 @@ const char* keywordOf(ObjectKind kind) {
     case ObjectKind::Cylinder: return "cylinder";
     case ObjectKind::Torus: return "torus";
     case ObjectKind::Disc: return "disc";
+    case ObjectKind::Poly: return "poly";
     case ObjectKind::Cone: return "cone";
     case ObjectKind::Quadric: return "quadric";
     case ObjectKind::Union: return "union";

@@ -1,5 +1,6 @@
 #pragma once
 // Values of the scene language: what an identifier can hold and what an expression yields.
+#include "Token.h"
 #include "pencil/parser/Scene.h"
 
 #include <cstdint>
@@ -75,6 +76,8 @@ struct ObjectNode {
     std::shared_ptr<const InteriorItem> interior;
     std::vector<std::shared_ptr<ObjectNode>> children;
     std::vector<std::shared_ptr<ObjectNode>> clippedBy;
+    std::vector<std::shared_ptr<ObjectNode>> boundedBy; // the same nodes as clippedBy when linked
+    Token boundedAt;                                     // where bounded_by was written
     UnsupportedList unsupported;
     std::shared_ptr<const LightItem> light; // a light_source used as an object (in CSG)
     int depth = 1; // nesting depth of the CSG tree below and including this node

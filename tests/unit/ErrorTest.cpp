@@ -76,9 +76,9 @@ TEST_CASE("binary garbage is an error, not a crash", "[errors]") {
 TEST_CASE("some warnings are shown once per scene, and all can be silenced", "[errors][warnings]") {
     std::string two = "sphere { 0, 1 bounded_by { box { -1, 1 } } }\nsphere { x, 1 bounded_by { box { 0, 2 } } }\n";
     std::string out = parseText(two).output;
-    std::size_t first = out.find("bounded_by is ignored");
+    std::size_t first = out.find("bounded_by: only its bounding box is used");
     REQUIRE(first != std::string::npos);
-    CHECK(out.find("bounded_by is ignored", first + 1) == std::string::npos);
+    CHECK(out.find("bounded_by: only its bounding box is used", first + 1) == std::string::npos);
     ParseOptions quiet;
     quiet.warnings = false;
     CHECK(parseText(two, quiet).output.empty());

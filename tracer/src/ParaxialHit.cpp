@@ -7,7 +7,7 @@ namespace pencil::pencils {
 
 std::optional<Quadric> paraxialQuadric(const exact::Primitive& p) {
     using exact::PrimitiveKind;
-    if (!p.clips.empty()) return std::nullopt;
+    if (!p.unrestricted()) return std::nullopt;
     switch (p.kind) {
     case PrimitiveKind::Sphere: return Quadric::sphere(p.centre, p.radius);
     case PrimitiveKind::Ellipsoid: return Quadric::sphere(p.centre, p.radius).transformed(p.transform);

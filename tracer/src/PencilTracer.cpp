@@ -23,7 +23,7 @@ constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
 constexpr std::size_t kListLimit = 12;
 
 bool convexSimple(const Primitive& p) {
-    return p.clips.empty() &&
+    return p.unrestricted() &&
            (p.kind == PrimitiveKind::Sphere || p.kind == PrimitiveKind::Ellipsoid || p.kind == PrimitiveKind::Plane);
 }
 
@@ -425,7 +425,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
 
     // A sphere: every ray must meet it (POV-Ray's half-chord test with margin) before any hit
     // is worth computing.
-    if (surface.kind == PrimitiveKind::Sphere && surface.clips.empty()) {
+    if (surface.kind == PrimitiveKind::Sphere && surface.unrestricted()) {
         const double r2 = surface.radius * surface.radius;
         for (const PencilRay& r : rays) {
             Vec3 oc = surface.centre - r.ray.origin;
@@ -437,7 +437,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     // A bounded surface: nothing else may lie in the cone before its far side.
     bool proven = false;
     if (!surface.bounds.infinite()) {
-        bool ball = surface.kind == PrimitiveKind::Sphere && surface.clips.empty();
+        bool ball = surface.kind == PrimitiveKind::Sphere && surface.unrestricted();
         Vec3 c = ball ? surface.centre : Vec3(0.5 * (surface.bounds.min + surface.bounds.max));
         double r = ball ? surface.radius : 0.5 * (surface.bounds.max - surface.bounds.min).norm();
         double far = (c - cone.apex).dot(cone.axis) + r - cone.setBack;
@@ -446,7 +446,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     }
 
     // A plane: its depth along each ray is a closed form, so prove before computing hits.
-    if (surface.kind == PrimitiveKind::Plane && surface.clips.empty()) {
+    if (surface.kind == PrimitiveKind::Plane && surface.unrestricted()) {
         double farthest = 0.0;
         for (const PencilRay& r : rays) {
             double nd = surface.normal.dot(r.ray.direction);

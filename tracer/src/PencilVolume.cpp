@@ -26,7 +26,7 @@ bool RayCone::mayMeetBall(const Vec3& c, double r) const {
 }
 
 bool RayCone::mayMeetUnbounded(const Primitive& p) const {
-    if (p.kind != exact::PrimitiveKind::Plane || !p.clips.empty()) return true;
+    if (p.kind != exact::PrimitiveKind::Plane || !p.unrestricted()) return true;
     // The truncated cone is the hull of its two end disks: a linear function takes its
     // extremes on their rims.
     const Vec3& n = p.normal;
@@ -129,7 +129,7 @@ bool ShadowCapsule::mayMeetBall(const Vec3& c, double r) const {
 }
 
 bool ShadowCapsule::mayMeetUnbounded(const Primitive& p) const {
-    if (p.kind != exact::PrimitiveKind::Plane || !p.clips.empty()) return true;
+    if (p.kind != exact::PrimitiveKind::Plane || !p.unrestricted()) return true;
     double f0 = p.normal.dot(start) + p.planeD;
     double f1 = f0 + length * p.normal.dot(direction);
     double m = radius + kMargin * (std::abs(f0) + std::abs(f1) + 1.0);

@@ -65,7 +65,7 @@ bool mayMeetBox(const Volume& v, const Aabb& box) {
 template <class Volume>
 bool mayMeetObject(const Volume& v, const Aabb& volumeBounds, const Primitive& p) {
     if (!volumeBounds.overlaps(p.bounds)) return false;
-    if (p.kind == exact::PrimitiveKind::Sphere && p.clips.empty()) return v.mayMeetBall(p.centre, p.radius * (1 + 1e-9));
+    if (p.kind == exact::PrimitiveKind::Sphere && p.unrestricted()) return v.mayMeetBall(p.centre, p.radius * (1 + 1e-9));
     return mayMeetBox(v, p.bounds);
 }
 

@@ -202,9 +202,107 @@ void intersectTorus(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
     }
 }
 
+// Each term of a poly in POV-Ray's order: powers (i, j, k) of x, y, z, i from the order down,
+// then j, then k, each descending.
+template <class F> void forEachTerm(int order, F f) {
+    int term = 0;
+    for (int i = order; i >= 0; --i)
+        for (int j = order - i; j >= 0; --j)
+            for (int k = order - i - j; k >= 0; --k) f(term++, i, j, k);
+}
+
+double polyValue(const Primitive& p, const Vec3& q) {
+    double x[5] = {1, q.x()}, y[5] = {1, q.y()}, z[5] = {1, q.z()};
+    for (int n = 2; n <= p.polyOrder; ++n) {
+        x[n] = x[n - 1] * q.x();
+        y[n] = y[n - 1] * q.y();
+        z[n] = z[n - 1] * q.z();
+    }
+    double v = 0;
+    forEachTerm(p.polyOrder, [&](int t, int i, int j, int k) {
+        if (double c = p.polyCoefficients[t]; c != 0.0) v += c * x[i] * y[j] * z[k];
+    });
+    return v;
+}
+
+Vec3 polyGradient(const Primitive& p, const Vec3& q) {
+    double x[5] = {1, q.x()}, y[5] = {1, q.y()}, z[5] = {1, q.z()};
+    for (int n = 2; n <= p.polyOrder; ++n) {
+        x[n] = x[n - 1] * q.x();
+        y[n] = y[n - 1] * q.y();
+        z[n] = z[n - 1] * q.z();
+    }
+    Vec3 g = Vec3::Zero();
+    forEachTerm(p.polyOrder, [&](int t, int i, int j, int k) {
+        double c = p.polyCoefficients[t];
+        if (c == 0.0) return;
+        if (i) g.x() += c * i * x[i - 1] * y[j] * z[k];
+        if (j) g.y() += c * j * x[i] * y[j - 1] * z[k];
+        if (k) g.z() += c * k * x[i] * y[j] * z[k - 1];
+    });
+    return g;
+}
+
+// Poly::intersect: the polynomial along the ray (object space, unit direction) as one in t,
+// term by term; its leading zero coefficients dropped (nothing below degree 2 is solved);
+// roots to 1e-4 (the one at the origin dropped), depths beyond 1e-4, repeated roots once.
+void intersectPoly(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
+    constexpr double kPolyTolerance = 1e-4;
+    const int order = p.polyOrder;
+    Vec3 P = objectPoint(p.transform, ray.origin);
+    Vec3 D = objectVector(p.transform, ray.direction);
+    const double len = D.norm();
+    D /= len;
+    // (P_a + t D_a)^n by ascending powers of t, for each axis a and n <= order.
+    double pw[3][5][5] = {};
+    for (int a = 0; a < 3; ++a) {
+        pw[a][0][0] = 1.0;
+        for (int n = 1; n <= order; ++n)
+            for (int m = 0; m <= n; ++m)
+                pw[a][n][m] = P[a] * (m < n ? pw[a][n - 1][m] : 0.0) + D[a] * (m > 0 ? pw[a][n - 1][m - 1] : 0.0);
+    }
+    double ascending[5] = {0, 0, 0, 0, 0};
+    forEachTerm(order, [&](int t, int i, int j, int k) {
+        const double c = p.polyCoefficients[t];
+        if (c == 0.0) return;
+        for (int a = 0; a <= i; ++a)
+            for (int b = 0; b <= j; ++b)
+                for (int e = 0; e <= k; ++e) ascending[a + b + e] += c * pw[0][i][a] * pw[1][j][b] * pw[2][k][e];
+    });
+    double eqn[5];
+    for (int n = 0; n <= order; ++n) eqn[n] = ascending[order - n]; // leading first
+    int first = 0, degree = order;
+    while (first <= order && eqn[first] == 0.0) ++first, --degree;
+    if (degree <= 1) return;
+    double roots[4];
+    const int n = solvePolynomial(degree, eqn + first, roots, p.sturm, kPolyTolerance);
+    for (int i = 0; i < n; ++i) {
+        if (!(roots[i] > kPolyTolerance)) continue;
+        bool repeated = false;
+        for (int j = 0; j < i; ++j) repeated = repeated || roots[j] == roots[i];
+        if (repeated) continue;
+        const double depth = roots[i] / len;
+        push(p, out, depth, ray.origin + depth * ray.direction, 0);
+    }
+}
+
 } // namespace
 
 void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& tests) const {
+    // POV-Ray's bounding hierarchy tests a top-level object only for rays that meet its box,
+    // which bounded_by narrows to the bounding objects' box.
+    if (boxBounded) {
+        const Vec3 inv(1.0 / ray.direction.x(), 1.0 / ray.direction.y(), 1.0 / ray.direction.z());
+        if (!bounds.hit(ray.origin, inv, kBoundHuge)) return;
+    }
+    // Ray_In_Bound: each bounding object must be met somewhere along the ray or hold its origin.
+    for (const Primitive* b : boundedBy) {
+        const std::size_t mark = out.size();
+        b->intersect(ray, out, tests);
+        const bool met = out.size() > mark;
+        out.resize(mark);
+        if (!met && !b->inside(ray.origin)) return;
+    }
     ++tests;
     switch (kind) {
     case PrimitiveKind::Sphere: {
@@ -235,6 +333,7 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
     }
     case PrimitiveKind::Box: intersectBox(*this, ray, out); return;
     case PrimitiveKind::Torus: intersectTorus(*this, ray, out); return;
+    case PrimitiveKind::Poly: intersectPoly(*this, ray, out); return;
     case PrimitiveKind::Disc: {
         // Disc::Intersect: z = 0 in disc space with a unit direction, depth beyond 1e-6.
         Vec3 P = objectPoint(transform, ray.origin), D = objectVector(transform, ray.direction);
@@ -341,6 +440,7 @@ bool Primitive::inside(const Vec3& point) const {
     }
     case PrimitiveKind::Quadric: in = quadric.value(point) < kEpsilon; break;
     case PrimitiveKind::Disc: in = objectPoint(transform, point).z() < 0.0; break; // below its plane
+    case PrimitiveKind::Poly: in = polyValue(*this, objectPoint(transform, point)) < 1e-4; break;
     case PrimitiveKind::Torus: {
         Vec3 q = objectPoint(transform, point);
         double w = std::sqrt(q.x() * q.x() + q.z() * q.z()) - radius;
@@ -391,6 +491,7 @@ Vec3 Primitive::normalAt(const Hit& hit) const {
     }
     case PrimitiveKind::Quadric: return quadric.gradient(hit.point).normalized();
     case PrimitiveKind::Disc: return worldNormal(transform, Vec3::UnitZ());
+    case PrimitiveKind::Poly: return worldNormal(transform, polyGradient(*this, objectPoint(transform, hit.point)));
     case PrimitiveKind::Torus: { // from the nearest point of the major circle
         Vec3 q = objectPoint(transform, hit.point);
         double w = std::sqrt(q.x() * q.x() + q.z() * q.z());

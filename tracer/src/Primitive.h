@@ -57,7 +57,7 @@ struct Hit {
     int part = 0; // which face: box side, cone side/base/cap
 };
 
-enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Torus, Disc, Union, Merge, Intersection };
+enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Torus, Disc, Poly, Union, Merge, Intersection };
 
 struct Primitive {
     PrimitiveKind kind = PrimitiveKind::Sphere;
@@ -82,6 +82,8 @@ struct Primitive {
     Quadric quadric;       // quadric: world coefficients
     double minorRadius = 0; // torus: `radius` is the major radius, both in object space
     bool sturm = false;     // torus: roots by Sturm sequences
+    int polyOrder = 0;                 // poly: order (3 or 4) and coefficients in POV-Ray's term order,
+    std::vector<double> polyCoefficients; // in object space (`transform`)
     double hole2 = 0;       // disc: squared hole and outer radii, in disc space (`transform`)
     double outer2 = 0;
     bool transformed = false;
@@ -89,6 +91,10 @@ struct Primitive {
 
     std::vector<const Primitive*> children; // CSG
     std::vector<const Primitive*> clips;    // clipped_by
+    std::vector<const Primitive*> boundedBy; // bounded_by: only rays meeting each (or starting inside) test it
+    bool boxBounded = false; // bounded_by on a top-level object: only rays meeting `bounds` test it
+    // Neither clipped nor bounded: its hits are all of its surface's.
+    bool unrestricted() const { return clips.empty() && boundedBy.empty() && !boxBounded; }
     Aabb bounds;
 
     // All intersections with 0 < depth (after the primitive's own tolerances and clipping).

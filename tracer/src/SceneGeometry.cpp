@@ -137,6 +137,11 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
         }
         p.bounds = transformedBox(Vec3(-1, -1, p.kind == PrimitiveKind::Cone ? p.coneDist : 0.0), Vec3(1, 1, 1),
                                   p.transform);
+    } else if (auto* po = std::get_if<PolyShape>(&o.shape)) {
+        p.kind = PrimitiveKind::Poly; // unbounded (POV-Ray's Poly box is infinite) unless bounded_by
+        p.polyOrder = po->order;
+        p.polyCoefficients = po->coefficients;
+        p.sturm = po->sturm;
     } else if (auto* dc = std::get_if<DiscShape>(&o.shape)) {
         p.kind = PrimitiveKind::Disc;
         p.transform = dc->frame().then(T);
@@ -184,6 +189,24 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
         const Primitive* c = build(*clip, false, ShadowPath{});
         p.clips.push_back(c);
         if (!c->inverted) p.bounds = intersectBoxes(p.bounds, c->bounds);
+    }
+    if (!o.boundedBy.empty()) {
+        // The bounding objects' box (the non-inverted ones'), taken as the object's own where it
+        // is smaller (POV-Ray's Parse_Object_Mods) by an object in the bounding hierarchy; the
+        // objects themselves are tested unless POV-Ray removed them.
+        Aabb box;
+        std::vector<const Primitive*> shapes;
+        for (const auto& bound : o.boundedBy) {
+            const Primitive* b = build(*bound, false, ShadowPath{});
+            shapes.push_back(b);
+            if (!b->inverted) box = intersectBoxes(box, b->bounds);
+        }
+        if (o.boundShapesTested) p.boundedBy = shapes;
+        auto volume = [](const Aabb& a) { return (a.max - a.min).cwiseMax(0.0).prod(); };
+        if (path.standsAlone && volume(box) < volume(p.bounds)) {
+            p.bounds = box;
+            p.boxBounded = true;
+        }
     }
     if (p.inverted && p.kind != PrimitiveKind::Union && p.kind != PrimitiveKind::Merge &&
         p.kind != PrimitiveKind::Intersection)

@@ -149,7 +149,7 @@ struct Texture {
     bool opaque() const;
 };
 
-enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Torus, Disc, Union, Merge, Intersection, Difference };
+enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Torus, Disc, Poly, Union, Merge, Intersection, Difference };
 const char* keywordOf(ObjectKind kind); // the POV-Ray keyword: "sphere", "union", ...
 
 struct SphereShape {
@@ -191,9 +191,16 @@ struct DiscShape {
     // Disc space (the disc in z = 0, centred at the origin) -> object space: rigid.
     Transform frame() const;
 };
+// poly { order, <coefficients> } (cubic: order 3, quartic: order 4): sum c x^i y^j z^k = 0 with
+// the terms in POV-Ray's order (i from the order down, then j, then k, each descending).
+struct PolyShape {
+    int order = 4;
+    std::vector<double> coefficients;
+    bool sturm = false;
+};
 struct CsgShape {};
 
-using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, TorusShape, DiscShape, CsgShape>;
+using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, TorusShape, DiscShape, PolyShape, CsgShape>;
 
 struct Object {
     ObjectKind kind = ObjectKind::Sphere;
@@ -209,6 +216,12 @@ struct Object {
     std::shared_ptr<const Interior> interior;
     std::vector<std::shared_ptr<const Object>> children;  // CSG
     std::vector<std::shared_ptr<const Object>> clippedBy; // clipped_by { ... }
+    // bounded_by { ... }: the object is tested only by rays that meet every bounding object or
+    // start inside it (POV-Ray's Ray_In_Bound). A top-level object takes the bounds' box as its
+    // own when that is smaller, and POV-Ray drops the bounding objects themselves from one
+    // that is cheap to intersect (boundShapesTested false): then only that box counts.
+    std::vector<std::shared_ptr<const Object>> boundedBy;
+    bool boundShapesTested = true;
 };
 
 struct LightSource {
