@@ -211,34 +211,36 @@ template <class F> void forEachTerm(int order, F f) {
             for (int k = order - i - j; k >= 0; --k) f(term++, i, j, k);
 }
 
-double polyValue(const Primitive& p, const Vec3& q) {
-    double x[5] = {1, q.x()}, y[5] = {1, q.y()}, z[5] = {1, q.z()};
-    for (int n = 2; n <= p.polyOrder; ++n) {
-        x[n] = x[n - 1] * q.x();
-        y[n] = y[n - 1] * q.y();
-        z[n] = z[n - 1] * q.z();
+// Powers 0..order of a point's coordinates.
+struct Powers {
+    double x[5] = {1, 0, 0, 0, 0}, y[5] = {1, 0, 0, 0, 0}, z[5] = {1, 0, 0, 0, 0};
+    Powers(const Vec3& q, int order) {
+        for (int n = 1; n <= order; ++n) {
+            x[n] = x[n - 1] * q.x();
+            y[n] = y[n - 1] * q.y();
+            z[n] = z[n - 1] * q.z();
+        }
     }
+};
+
+double polyValue(const Primitive& p, const Vec3& q) {
+    const Powers w(q, p.polyOrder);
     double v = 0;
     forEachTerm(p.polyOrder, [&](int t, int i, int j, int k) {
-        if (double c = p.polyCoefficients[t]; c != 0.0) v += c * x[i] * y[j] * z[k];
+        if (double c = p.polyCoefficients[t]; c != 0.0) v += c * w.x[i] * w.y[j] * w.z[k];
     });
     return v;
 }
 
 Vec3 polyGradient(const Primitive& p, const Vec3& q) {
-    double x[5] = {1, q.x()}, y[5] = {1, q.y()}, z[5] = {1, q.z()};
-    for (int n = 2; n <= p.polyOrder; ++n) {
-        x[n] = x[n - 1] * q.x();
-        y[n] = y[n - 1] * q.y();
-        z[n] = z[n - 1] * q.z();
-    }
+    const Powers w(q, p.polyOrder);
     Vec3 g = Vec3::Zero();
     forEachTerm(p.polyOrder, [&](int t, int i, int j, int k) {
-        double c = p.polyCoefficients[t];
+        const double c = p.polyCoefficients[t];
         if (c == 0.0) return;
-        if (i) g.x() += c * i * x[i - 1] * y[j] * z[k];
-        if (j) g.y() += c * j * x[i] * y[j - 1] * z[k];
-        if (k) g.z() += c * k * x[i] * y[j] * z[k - 1];
+        if (i) g.x() += c * i * w.x[i - 1] * w.y[j] * w.z[k];
+        if (j) g.y() += c * j * w.x[i] * w.y[j - 1] * w.z[k];
+        if (k) g.z() += c * k * w.x[i] * w.y[j] * w.z[k - 1];
     });
     return g;
 }
