@@ -377,7 +377,7 @@ void Interpreter::addTopLevelObject(const std::shared_ptr<ObjectNode>& node, con
     std::shared_ptr<ObjectNode> placed = node;
     if (!node->boundedBy.empty()) {
         const Object& o = node->object;
-        const bool keeps = std::holds_alternative<CsgShape>(o.shape) ||
+        const bool keeps = std::holds_alternative<CsgShape>(o.shape) || std::holds_alternative<PolyShape>(o.shape) ||
                            (o.kind == ObjectKind::Quadric && node->clippedBy.empty());
         if (!keeps) {
             warnOnce(node->boundedAt, "bounded_by: only its bounding box is used on an object this cheap to "
