@@ -247,11 +247,12 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
                 Token at = lookahead();
                 double order = parseFloat();
                 comma();
-                if (order != 3.0 && order != 4.0) {
-                    unsupported(at, "poly of order " + std::to_string(static_cast<int>(order)) + " (orders 3 and 4 are)");
-                    order = 4.0;
-                }
+                order = std::trunc(order);
+                if (!(order >= 2.0 && order <= 35.0)) error(at, "the order of a poly must lie in 2 .. 35");
                 s.order = static_cast<int>(order);
+                if (s.order < 3 || s.order > 15) // reported where the object is used, as other features
+                    node->unsupported.push_back(
+                        Unsupported{"poly of order " + std::to_string(s.order) + " (orders 3 to 15 are)", locationOf(at)});
             } else {
                 s.order = kw.is(kw_cubic) ? 3 : 4;
             }

@@ -120,3 +120,11 @@ TEST_CASE("torus: depths along the axis of the hole and through the tube", "[pol
     CHECK_FALSE(torus->inside(Vec3(0, 0, 0)));
     CHECK_FALSE(torus->inside(Vec3(2.0, 0.6, 0)));
 }
+
+TEST_CASE("polynomial roots above degree 4: Sturm sequences, positive roots only", "[polynomial]") {
+    const std::vector<double> want{0.25, 0.75, 1.5, 2.0, 4.0, 9.0};
+    auto c = fromRoots({-3.0, 0.25, 0.75, 1.5, 2.0, 4.0, 9.0}); // degree 7, one negative root
+    auto got = solve(c, false);
+    REQUIRE(got.size() == want.size());
+    for (std::size_t i = 0; i < want.size(); ++i) CHECK(got[i] == Approx(want[i]).epsilon(1e-10));
+}

@@ -129,7 +129,7 @@ bool difficult(int n, const double* x) {
 // A polynomial by ascending powers, for the Sturm sequence.
 struct Poly {
     int order = 0;
-    std::array<double, 5> c{};
+    std::array<double, kMaxPolyOrder + 1> c{};
     double at(double t) const {
         double v = c[order];
         for (int i = order - 1; i >= 0; --i) v = v * t + c[i];
@@ -149,7 +149,7 @@ public:
         for (int i = 1; i <= order; ++i) d.c[i - 1] = i * p.c[i] / order; // p' / order (monic)
         count_ = 2;
         // p_{k+1} = -rem(p_{k-1}, p_k), until the remainder is a constant.
-        while (seq_[count_ - 1].order > 0 && count_ < 6) {
+        while (seq_[count_ - 1].order > 0 && count_ < kMaxPolyOrder + 2) {
             Poly r = seq_[count_ - 2];
             const Poly& v = seq_[count_ - 1];
             for (int k = r.order - v.order; k >= 0; --k) {
@@ -160,7 +160,7 @@ public:
             while (ord > 0 && std::abs(r.c[ord]) < kSmallEnough) --ord;
             r.order = ord;
             for (int j = 0; j <= ord; ++j) r.c[j] = -r.c[j];
-            for (int j = ord + 1; j < 5; ++j) r.c[j] = 0.0;
+            for (int j = ord + 1; j <= kMaxPolyOrder; ++j) r.c[j] = 0.0;
             if (ord == 0 && r.c[0] == 0.0) break; // a repeated root: the sequence ends early
             seq_[count_++] = r;
         }
@@ -178,7 +178,7 @@ public:
     const Poly& p() const { return seq_[0]; }
 
 private:
-    std::array<Poly, 6> seq_;
+    std::array<Poly, kMaxPolyOrder + 2> seq_;
     int count_ = 0;
 };
 
@@ -266,7 +266,10 @@ int solvePolynomial(int n, const double* c0, double* roots, bool sturm, double e
             return sturm ? sturmRoots(3, c, roots) : cubic(c, roots);
         if (sturm || difficult(4, c)) return sturmRoots(4, c, roots);
         return quartic(c, roots);
-    default: return 0; // not needed by any shape here
+    default: // Sturm sequences only, after the same root elimination
+        if (n > kMaxPolyOrder) return 0;
+        if (epsilon > 0.0 && c[n - 1] != 0.0 && std::abs(c[n] / c[n - 1]) < epsilon) return sturmRoots(n - 1, c, roots);
+        return sturmRoots(n, c, roots);
     }
 }
 

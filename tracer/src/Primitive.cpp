@@ -213,7 +213,7 @@ template <class F> void forEachTerm(int order, F f) {
 
 // Powers 0..order of a point's coordinates.
 struct Powers {
-    double x[5] = {1, 0, 0, 0, 0}, y[5] = {1, 0, 0, 0, 0}, z[5] = {1, 0, 0, 0, 0};
+    double x[kMaxPolyOrder + 1] = {1}, y[kMaxPolyOrder + 1] = {1}, z[kMaxPolyOrder + 1] = {1};
     Powers(const Vec3& q, int order) {
         for (int n = 1; n <= order; ++n) {
             x[n] = x[n - 1] * q.x();
@@ -256,14 +256,14 @@ void intersectPoly(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
     const double len = D.norm();
     D /= len;
     // (P_a + t D_a)^n by ascending powers of t, for each axis a and n <= order.
-    double pw[3][5][5] = {};
+    double pw[3][kMaxPolyOrder + 1][kMaxPolyOrder + 1]; // only the triangle m <= n is read
     for (int a = 0; a < 3; ++a) {
         pw[a][0][0] = 1.0;
         for (int n = 1; n <= order; ++n)
-            for (int m = 0; m <= n; ++m)
+            for (int m = 0; m <= n; ++m) // (P + tD)^n = P (P + tD)^(n-1) + t D (P + tD)^(n-1)
                 pw[a][n][m] = P[a] * (m < n ? pw[a][n - 1][m] : 0.0) + D[a] * (m > 0 ? pw[a][n - 1][m - 1] : 0.0);
     }
-    double ascending[5] = {0, 0, 0, 0, 0};
+    double ascending[kMaxPolyOrder + 1] = {};
     forEachTerm(order, [&](int t, int i, int j, int k) {
         const double c = p.polyCoefficients[t];
         if (c == 0.0) return;
@@ -271,12 +271,12 @@ void intersectPoly(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
             for (int b = 0; b <= j; ++b)
                 for (int e = 0; e <= k; ++e) ascending[a + b + e] += c * pw[0][i][a] * pw[1][j][b] * pw[2][k][e];
     });
-    double eqn[5];
+    double eqn[kMaxPolyOrder + 1];
     for (int n = 0; n <= order; ++n) eqn[n] = ascending[order - n]; // leading first
     int first = 0, degree = order;
     while (first <= order && eqn[first] == 0.0) ++first, --degree;
     if (degree <= 1) return;
-    double roots[4];
+    double roots[kMaxPolyOrder];
     const int n = solvePolynomial(degree, eqn + first, roots, p.sturm, kPolyTolerance);
     for (int i = 0; i < n; ++i) {
         if (!(roots[i] > kPolyTolerance)) continue;
