@@ -1,5 +1,6 @@
 add_library(pencil_tracer
   src/ErrorBudget.cpp
+  src/CameraRay.cpp
   src/ExactTracer.cpp
   src/Fog.cpp
   src/Noise.cpp

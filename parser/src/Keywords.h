@@ -32,7 +32,7 @@ namespace pencil::sdl {
     X(color) X(colour) X(rgb) X(rgbf) X(rgbt) X(rgbft) X(srgb) X(srgbf) X(srgbt) X(srgbft) X(red)         \
     X(green) X(blue) X(filter) X(transmit) X(gray)                                              \
     /* scene */                                                                                         \
-    X(camera) X(perspective) X(orthographic) X(location) X(look_at) X(direction) X(up) X(right) X(sky) X(angle)          \
+    X(camera) X(perspective) X(orthographic) X(fisheye) X(ultra_wide_angle) X(omnimax) X(panoramic) X(location) X(look_at) X(direction) X(up) X(right) X(sky) X(angle)          \
     X(light_source) X(spotlight) X(point_at) X(radius) X(falloff) X(tightness) X(parallel)              \
     X(shadowless) X(fade_distance) X(fade_power) X(fade_color) X(fade_colour) X(background)              \
     X(global_settings) X(assumed_gamma) X(max_trace_level) X(adc_bailout) X(ambient_light)              \

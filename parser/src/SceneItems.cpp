@@ -37,13 +37,26 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
             continue;
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a camera modifier or '}'");
+        using P = Camera::Projection;
+        if (t.keyword == kw_spherical) { // a pattern word elsewhere
+            cam->projection = P::Spherical;
+            any = true;
+            continue;
+        }
         switch (outsidePigment(t.keyword)) {
-        case kw_perspective: cam->orthographic = false; break;
-        case kw_orthographic: cam->orthographic = true; break;
-        case kw_cylinder:
-            unsupported(t, "cylinder camera");
-            parseFloat();
+        case kw_perspective: cam->projection = P::Perspective; break;
+        case kw_orthographic: cam->projection = P::Orthographic; break;
+        case kw_fisheye: cam->projection = P::Fisheye; break;
+        case kw_ultra_wide_angle: cam->projection = P::UltraWideAngle; break;
+        case kw_omnimax: cam->projection = P::Omnimax; break;
+        case kw_panoramic: cam->projection = P::Panoramic; break;
+        case kw_cylinder: {
+            Token at = lookahead();
+            const int type = static_cast<int>(parseFloat());
+            if (type < 1 || type > 4) error(at, "cylinder camera type must be 1, 2, 3 or 4");
+            cam->projection = type == 1 ? P::Cylinder1 : type == 2 ? P::Cylinder2 : type == 3 ? P::Cylinder3 : P::Cylinder4;
             break;
+        }
         case kw_location: location = parseVector3(); break;
         case kw_look_at: lookAt = parseVector3(); break;
         case kw_direction: direction = parseVector3(); break;
@@ -52,15 +65,28 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         case kw_sky: sky = parseVector3(); break;
         case kw_angle: {
             Token at = lookahead();
+            const bool ortho = cam->orthographic();
             // An orthographic camera's angle is optional (POV-Ray's Allow_Float(0.0)).
-            if (cam->orthographic && !startsNumericValue(*this, at)) {
+            if (ortho && !startsNumericValue(*this, at)) {
                 angle = 0.0;
                 break;
             }
+            if (cam->projection == P::Spherical) { // angle H [, V], V defaulting to H / 2
+                cam->hAngle = parseFloat();
+                if (cam->hAngle < 0.0) error(at, "spherical camera angles cannot be negative");
+                accept(Punct::Comma);
+                cam->vAngle = startsNumericValue(*this, lookahead()) ? parseFloat() : 0.5 * cam->hAngle;
+                if (cam->vAngle < 0.0) error(at, "spherical camera angles cannot be negative");
+                break;
+            }
             angle = parseFloat();
-            if (cam->orthographic ? (*angle < 0.0 || *angle >= 180.0) : (*angle <= 0.0 || *angle >= 180.0))
-                error(at, std::string(cam->orthographic ? "orthographic" : "perspective") + " camera angle must lie in " +
-                              (cam->orthographic ? "[0, 180)" : "(0, 180)"));
+            if (cam->projection != P::Perspective && !ortho) {
+                if (*angle < 0.0) error(at, "camera angle cannot be negative");
+                break;
+            }
+            if (ortho ? (*angle < 0.0 || *angle >= 180.0) : (*angle <= 0.0 || *angle >= 180.0))
+                error(at, std::string(ortho ? "orthographic" : "perspective") + " camera angle must lie in " +
+                              (ortho ? "[0, 180)" : "(0, 180)"));
             break;
         }
         case kw_unsupported:
@@ -74,7 +100,11 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
     (void)any;
     if (right) cam->right = *right;
     if (direction) cam->direction = *direction;
-    if (angle && *angle > 0.0) {
+    // The angle sizes the direction of a perspective or orthographic camera; the others use it
+    // as their field of view when tracing.
+    const bool pinholeLike = cam->projection == Camera::Projection::Perspective || cam->orthographic();
+    if (angle && !pinholeLike) cam->angle = *angle;
+    if (angle && pinholeLike && *angle > 0.0) {
         double len = cam->right.norm() / (2.0 * std::tan(*angle * M_PI / 360.0));
         cam->direction = cam->direction.normalized() * len;
     }
@@ -102,7 +132,7 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
     }
     // POV-Ray sizes an orthographic view to cover what the perspective one would at the
     // look_at distance, unless up or right were given without an angle.
-    if (cam->orthographic && ((!up && !right) || angle)) {
+    if (cam->orthographic() && ((!up && !right) || angle)) {
         double k1 = (cam->lookAt - cam->position).norm(), k2 = cam->direction.norm();
         if (k1 > 1e-10 && k2 > 1e-10) {
             cam->right *= k1 / k2;

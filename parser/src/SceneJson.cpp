@@ -290,6 +290,13 @@ void writeObject(Json& j, const Object& o) {
     j.end('}');
 }
 
+const char* projectionName(Camera::Projection p) {
+    static const char* const kNames[] = {"perspective", "orthographic", "fisheye", "ultra_wide_angle",
+                                         "omnimax", "panoramic", "cylinder 1", "cylinder 2",
+                                         "cylinder 3", "cylinder 4", "spherical"};
+    return kNames[static_cast<int>(p)];
+}
+
 const char* lightType(const LightSource& l) {
     if (l.spotlight) return "spotlight";
     if (l.parallel) return "parallel";
@@ -308,7 +315,13 @@ void writeSceneJson(std::ostream& out, const Scene& scene) {
     j.begin('{');
     j.key("camera");
     j.begin('{');
-    j.field("type", std::string(scene.camera.orthographic ? "orthographic" : "perspective"));
+    j.field("type", std::string(projectionName(scene.camera.projection)));
+    if (scene.camera.projection == Camera::Projection::Spherical) {
+        j.field("h_angle", scene.camera.hAngle);
+        j.field("v_angle", scene.camera.vAngle);
+    } else if (scene.camera.projection != Camera::Projection::Perspective && !scene.camera.orthographic()) {
+        j.field("angle", scene.camera.angle);
+    }
     j.vec("location", scene.camera.position);
     j.vec("direction", scene.camera.direction);
     j.vec("up", scene.camera.up);
@@ -388,7 +401,10 @@ void writeSceneSummary(std::ostream& out, const Scene& scene) {
     out << "scene    " << scene.sourceFile;
     if (scene.headerWidth && scene.headerHeight) out << "  (header size " << *scene.headerWidth << "x" << *scene.headerHeight << ")";
     out << "\n";
-    out << "camera   " << (scene.camera.orthographic ? "orthographic  " : "") << "location " << v3(scene.camera.position) << "  direction " << v3(scene.camera.direction)
+    out << "camera   " << (scene.camera.projection != Camera::Projection::Perspective
+                                ? std::string(projectionName(scene.camera.projection)) + "  "
+                                : std::string())
+        << "location " << v3(scene.camera.position) << "  direction " << v3(scene.camera.direction)
         << "\n         up " << v3(scene.camera.up) << "  right " << v3(scene.camera.right) << "\n";
     std::map<std::string, int> lightKinds;
     for (const auto& l : scene.lights) ++lightKinds[lightType(l)];

@@ -3,6 +3,7 @@
 // never crosses a tile), so the image is bit-identical for any thread count.
 #include "pencil/tracer/Render.h"
 
+#include "CameraRay.h"
 #include "ExactTracer.h"
 #include "PencilTracer.h"
 
@@ -142,14 +143,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
     const int rx0 = std::max(0, options.x0), ry0 = std::max(0, options.y0);
     const int rx1 = options.x1 < 0 ? fb.width : std::min(fb.width, options.x1);
     const int ry1 = options.y1 < 0 ? fb.height : std::min(fb.height, options.y1);
-    auto cameraRay = [&](int px, int py) {
-        double x0 = (px + 0.5) / fb.width - 0.5;
-        double y0 = 0.5 - (py + 0.5) / fb.height;
-        // CreateCameraRay: a pinhole's rays fan out from the location; an orthographic
-        // camera's run parallel from points of the image plane through it.
-        if (cam.orthographic) return exact::Ray{cam.position + x0 * cam.right + y0 * cam.up, cam.direction.normalized()};
-        return exact::Ray{cam.position, (cam.direction + x0 * cam.right + y0 * cam.up).normalized()};
-    };
+    const exact::CameraRays cameraRays(cam, fb.width, fb.height);
     auto store = [&](int px, int py, const Rgb& colour, const Rgb& error) {
         std::size_t at = (static_cast<std::size_t>(py) * fb.width + px) * 3;
         for (int k = 0; k < 3; ++k) {
@@ -175,8 +169,13 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         if (!pencilMode) {
             for (int py = ya; py < yb; ++py)
                 for (int px = xa; px < xb; ++px) {
+                    exact::Ray ray;
+                    if (!cameraRays.at(px, py, ray)) { // outside the projection: black, as POV-Ray
+                        store(px, py, Rgb::Zero(), Rgb::Zero());
+                        continue;
+                    }
                     ++ctx.rays.camera;
-                    store(px, py, tracer.trace(cameraRay(px, py), 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch),
+                    store(px, py, tracer.trace(ray, 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch),
                           Rgb::Zero());
                 }
             progress.step();
@@ -190,8 +189,14 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         for (int by = ty * kTile; by < yEnd; by += 4)
             for (int bx = tx * kTile; bx < xEnd; bx += 4)
                 for (int py = by; py < std::min(yEnd, by + 4); ++py)
-                    for (int px = bx; px < std::min(xEnd, bx + 4); ++px)
-                        rays.push_back(pencils::PencilRay{cameraRay(px, py), 1.0, static_cast<int>(rays.size()), px, py, Rgb::Ones()});
+                    for (int px = bx; px < std::min(xEnd, bx + 4); ++px) {
+                        exact::Ray ray;
+                        if (cameraRays.at(px, py, ray)) {
+                            rays.push_back(pencils::PencilRay{ray, 1.0, static_cast<int>(rays.size()), px, py, Rgb::Ones()});
+                        } else if (px >= xa && px < xb && py >= ya && py < yb) {
+                            store(px, py, Rgb::Zero(), Rgb::Zero()); // outside the projection: black
+                        }
+                    }
         ctx.rays.camera += rays.size();
         ctx.pencilIds = fb.pencils.data();
         ctx.imageWidth = fb.width;

@@ -238,9 +238,18 @@ struct LightSource {
 
 // Perspective camera after all modifiers (POV-Ray's order) have been applied.
 struct Camera {
+    // POV-Ray's camera types (CreateCameraRay): a pinhole; parallel rays from the image plane;
+    // the wide-angle projections (angle in degrees: the field of view across the image); the
+    // four cylindrical ones (1, 2: a vertical or horizontal cylinder about the location; 3, 4:
+    // its rays leave from a line); a spherical map (hAngle by vAngle degrees).
+    enum class Projection {
+        Perspective, Orthographic, Fisheye, UltraWideAngle, Omnimax, Panoramic,
+        Cylinder1, Cylinder2, Cylinder3, Cylinder4, Spherical
+    };
     SourceLocation location;
-    // Orthographic: every ray runs along `direction`, from position + x right + y up.
-    bool orthographic = false;
+    Projection projection = Projection::Perspective;
+    double angle = 90.0, hAngle = 360.0, vAngle = 180.0;
+    bool orthographic() const { return projection == Projection::Orthographic; }
     Vec3 position = Vec3::Zero();
     Vec3 direction = Vec3::UnitZ();
     Vec3 up = Vec3::UnitY();
