@@ -16,6 +16,9 @@
 
 namespace pencil::sdl {
 
+// Applies a transform after everything the object already has (copied first if shared).
+void transformObject(std::shared_ptr<ObjectNode>& node, const Transform& t);
+
 class Interpreter {
 public:
     explicit Interpreter(const ParseOptions& options);

@@ -34,7 +34,7 @@ namespace pencil::sdl {
     /* scene */                                                                                         \
     X(camera) X(perspective) X(orthographic) X(fisheye) X(ultra_wide_angle) X(omnimax) X(panoramic) X(location) X(look_at) X(direction) X(up) X(right) X(sky) X(angle)          \
     X(light_source) X(spotlight) X(point_at) X(radius) X(falloff) X(tightness) X(parallel)              \
-    X(shadowless) X(fade_distance) X(fade_power) X(fade_color) X(fade_colour) X(background)              \
+    X(shadowless) X(looks_like) X(fade_distance) X(fade_power) X(fade_color) X(fade_colour) X(background)              \
     X(global_settings) X(assumed_gamma) X(max_trace_level) X(adc_bailout) X(ambient_light)              \
     X(charset) X(ascii) X(utf8) X(sys) X(noise_generator)                                               \
     X(fog) X(fog_type) X(fog_alt) X(fog_offset) X(turb_depth) X(distance)                               \

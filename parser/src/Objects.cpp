@@ -31,6 +31,7 @@ void transformNode(ObjectNode& n, const Transform& t) {
         auto l = std::make_shared<LightItem>(*n.light);
         l->light.position = t.point(l->light.position);
         l->light.pointAt = t.point(l->light.pointAt);
+        if (l->looksLike) transformObject(l->looksLike, t);
         n.light = l;
     }
     for (auto& child : n.children) {
@@ -79,6 +80,11 @@ bool isCsg(ObjectKind k) {
 }
 
 } // namespace
+
+void transformObject(std::shared_ptr<ObjectNode>& node, const Transform& t) {
+    ensureUnique(node);
+    transformNode(*node, t);
+}
 
 bool Interpreter::parseTransformModifier(const Token& t, Transform& out) {
     if (t.kind != TokenKind::Keyword) return false;

@@ -177,9 +177,45 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
         if (parseTransformModifier(t, tr)) {
             l.position = tr.point(l.position);
             l.pointAt = tr.point(l.pointAt);
+            if (item->looksLike) transformObject(item->looksLike, tr);
             continue;
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a light_source modifier or '}'");
+        if (t.is(kw_looks_like)) {
+            // One object, moved to where the light is now; it casts no shadows (POV-Ray's
+            // Parse_Light_Source). Modifiers after it inside the braces would apply after that
+            // move in POV-Ray: not supported.
+            if (item->looksLike) error(t, "only one looks_like per light_source");
+            Token open = expect(Punct::LBrace, "after 'looks_like'");
+            Token c = next();
+            std::shared_ptr<ObjectNode> node;
+            if (isObjectStart(c)) {
+                node = parseObject(c);
+            } else if (c.kind == TokenKind::Identifier) {
+                Value v = valueOf(c);
+                auto* o = std::get_if<std::shared_ptr<const ObjectNode>>(&v);
+                if (!o) error(c, "'" + spelling(c) + "' is " + typeName(v) + ", not an object");
+                node = std::make_shared<ObjectNode>(**o);
+            } else {
+                unexpected(c, "an object in looks_like");
+            }
+            Token close = next();
+            if (!close.is(Punct::RBrace)) {
+                item->unsupported.push_back(Unsupported{"modifiers after the object in looks_like", locationOf(close)});
+                for (int depth = 0; !(depth == 0 && close.is(Punct::RBrace)); close = next()) {
+                    if (close.kind == TokenKind::EndOfInput) unclosed(close, t, open);
+                    if (close.is(Punct::LBrace)) ++depth;
+                    if (close.is(Punct::RBrace)) --depth;
+                }
+            }
+            if (node) {
+                node->object.noShadow = true;
+                transformObject(node, Transform::translation(l.position));
+                item->looksLike = node;
+                item->looksLikeAt = t;
+            }
+            continue;
+        }
         switch (outsidePigment(t.keyword)) {
         case kw_color:
         case kw_colour:
@@ -391,7 +427,10 @@ std::shared_ptr<const Object> Interpreter::freeze(const ObjectNode& node,
 }
 
 void Interpreter::collectLights(const ObjectNode& node) {
-    if (node.light) scene_.lights.push_back(node.light->light);
+    if (node.light) {
+        scene_.lights.push_back(node.light->light);
+        if (node.light->looksLike) addTopLevelObject(node.light->looksLike, node.light->looksLikeAt);
+    }
     for (const auto& c : node.children) collectLights(*c);
 }
 
@@ -443,6 +482,7 @@ void Interpreter::parseStatement(const Token& t) {
             auto l = parseLight(t);
             reportUnsupported(l->unsupported, t);
             scene_.lights.push_back(l->light);
+            if (l->looksLike) addTopLevelObject(l->looksLike, t);
             return;
         }
         case kw_background: parseBackground(t); return;

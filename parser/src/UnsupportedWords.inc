@@ -99,7 +99,6 @@
 "linear_spline",
 "linear_sweep",
 "load_file",
-"looks_like",
 "low_error_factor",
 "magnet",
 "major_radius",

@@ -64,9 +64,15 @@ struct MaterialItem {
     std::shared_ptr<const InteriorItem> interior;
 };
 
+struct ObjectNode;
+
 struct LightItem {
     LightSource light;
     UnsupportedList unsupported;
+    // looks_like { object }: placed with the light (moved to its location, then by the light's
+    // transforms), casting no shadows.
+    std::shared_ptr<ObjectNode> looksLike;
+    Token looksLikeAt;
 };
 
 // An object while the scene is being built (materials still optional, children mutable).
