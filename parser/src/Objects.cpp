@@ -266,6 +266,9 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             Token open = expect(Punct::Less, ("'<' to begin the " + std::to_string(terms) + " coefficients").c_str());
             ExpressionParser p(*this); // coefficients at the additive level, so that '>' closes the list
             for (std::size_t i = 0; i < terms; ++i) {
+                if (lookahead().is(Punct::Greater))
+                    error(lookahead(), "a poly of order " + std::to_string(s.order) + " has " + std::to_string(terms) +
+                                           " coefficients; the list ends after " + std::to_string(i));
                 Numeric c = p.additive();
                 if (!c.isFloat()) error(open, "polynomial coefficients must be floats");
                 s.coefficients.push_back(c.v[0]);
