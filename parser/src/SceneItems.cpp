@@ -486,6 +486,7 @@ void Interpreter::parseStatement(const Token& t) {
             return;
         }
         case kw_background: parseBackground(t); return;
+        case kw_default: directiveDefault(t); return; // POV-Ray takes "default { ... }" without '#' too
         case kw_fog: parseFog(t); return;
         case kw_global_settings: parseGlobalSettings(t); return;
         case kw_unsupported:
