@@ -81,10 +81,11 @@ void Interpreter::skipUnsupportedItem(const Token& kw) {
         skipBlock(lb);
         return;
     }
-    // Keyword arguments without braces ("caustics 0.5", "area_light <1,0,0>, <0,0,1>, 4, 4").
+    // Keyword arguments without braces ("caustics 0.5", "area_light <1,0,0>, <0,0,1>, 4, 4"), the
+    // commas between them optional as everywhere in POV-Ray ("area_light 400*x 400*y 4, 4").
     if (startsNumeric(*this, lookahead()) || isStringStart(lookahead())) {
         parseRValue(false);
-        while (accept(Punct::Comma)) parseRValue(false);
+        while (accept(Punct::Comma) || startsNumeric(*this, lookahead())) parseRValue(false);
     }
 }
 
