@@ -251,8 +251,9 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
         } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {
             record(tex->unsupported, *this, t, spelling(t) + " in a texture");
             skipUnsupportedItem(t);
-        } else if (t.is(kw_checker)) {
-            record(tex->unsupported, *this, t, "texture patterns (checker of textures)");
+        } else if (t.is(kw_checker) || t.is(kw_object)) {
+            record(tex->unsupported, *this, t, t.is(kw_object) ? "texture patterns (object pattern of textures)"
+                                                               : "texture patterns (checker of textures)");
             skipBlock(lb);
             return tex;
         } else {

@@ -118,6 +118,11 @@ void Interpreter::parsePigmentBody(const Token& kw, const Token& open, Punct clo
             skipRest(open, close);
             return;
         }
+        if (t.is(kw_object)) { // the object pattern
+            record(item.unsupported, *this, t, "object pattern in a pigment");
+            skipRest(open, close);
+            return;
+        }
         if (t.is(kw_function)) {
             record(item.unsupported, *this, t, "function pattern in a pigment");
             skipRest(open, close);
