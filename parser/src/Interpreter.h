@@ -234,7 +234,8 @@ private:
     void parseBackground(const Token& kw);
     void parseFog(const Token& kw); // a fog { } of the scene (Settings::fogs)
     std::shared_ptr<const Object> freeze(const ObjectNode& node, const std::shared_ptr<const Texture>& inherited,
-                                         const std::shared_ptr<const Interior>& inheritedInterior);
+                                         const std::shared_ptr<const Interior>& inheritedInterior,
+                                         const std::shared_ptr<const Texture>& inheritedInteriorTexture = nullptr);
     bool reportUnsupported(const UnsupportedList& list, const Token& usedAt);
     void collectUnsupported(const ObjectNode& node, UnsupportedList& out) const;
     void collectLights(const ObjectNode& node);

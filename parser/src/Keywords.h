@@ -45,7 +45,7 @@ namespace pencil::sdl {
     /* transforms */                                                                                    \
     X(translate) X(rotate) X(scale) X(matrix) X(transform)                                              \
     /* materials */                                                                                     \
-    X(texture) X(pigment) X(checker) X(finish) X(ambient) X(diffuse) X(brilliance) X(phong)              \
+    X(texture) X(interior_texture) X(pigment) X(checker) X(finish) X(ambient) X(diffuse) X(brilliance) X(phong)              \
     X(phong_size) X(specular) X(roughness) X(metallic) X(reflection) X(fresnel) X(exponent)             \
     X(conserve_energy) X(emission) X(interior) X(ior) X(material) X(quick_color) X(quick_colour)        \
     X(reflection_exponent)                                                                              \

@@ -22,11 +22,12 @@ void ensureUnique(std::shared_ptr<ObjectNode>& p) {
 // (their patterns move with the object), children and clipping objects.
 void transformNode(ObjectNode& n, const Transform& t) {
     n.object.transform = n.object.transform.then(t);
-    if (n.texture) {
-        auto tex = std::make_shared<TextureItem>(*n.texture);
-        transformTexture(tex->value, t);
-        n.texture = tex;
-    }
+    for (auto* texture : {&n.texture, &n.interiorTexture})
+        if (*texture) {
+            auto tex = std::make_shared<TextureItem>(**texture);
+            transformTexture(tex->value, t);
+            *texture = tex;
+        }
     if (n.light) {
         auto l = std::make_shared<LightItem>(*n.light);
         l->light.position = t.point(l->light.position);
@@ -369,6 +370,13 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
         case kw_texture: {
             auto tex = parseTexture(t);
             node->texture = node->texture ? layerTextures(*tex, *node->texture, languageVersion(), locationOf(t)) : tex;
+            break;
+        }
+        case kw_interior_texture: {
+            auto tex = parseTexture(t);
+            node->interiorTexture =
+                node->interiorTexture ? layerTextures(*tex, *node->interiorTexture, languageVersion(), locationOf(t)) : tex;
+            if (!node->texture) error(t, "an interior_texture needs a texture before it (as POV-Ray requires)");
             break;
         }
         case kw_pigment: {

@@ -412,15 +412,18 @@ bool Interpreter::reportUnsupported(const UnsupportedList& list, const Token& us
 
 std::shared_ptr<const Object> Interpreter::freeze(const ObjectNode& node,
                                                   const std::shared_ptr<const Texture>& inherited,
-                                                  const std::shared_ptr<const Interior>& inheritedInterior) {
+                                                  const std::shared_ptr<const Interior>& inheritedInterior,
+                                                  const std::shared_ptr<const Texture>& inheritedInteriorTexture) {
     if (++objectsFrozen_ > options_.maxObjects)
         error(node.object.location, "the scene has more than " + std::to_string(options_.maxObjects) +
                                         " objects (raise the limit with --max-objects)");
     auto o = std::make_shared<Object>(node.object);
     o->texture = node.texture ? std::make_shared<const Texture>(node.texture->value) : inherited;
+    o->interiorTexture =
+        node.interiorTexture ? std::make_shared<const Texture>(node.interiorTexture->value) : inheritedInteriorTexture;
     o->interior = node.interior ? std::make_shared<const Interior>(node.interior->value) : inheritedInterior;
     for (const auto& c : node.children)
-        if (!c->light) o->children.push_back(freeze(*c, o->texture, o->interior));
+        if (!c->light) o->children.push_back(freeze(*c, o->texture, o->interior, o->interiorTexture));
     for (const auto& c : node.clippedBy) o->clippedBy.push_back(freeze(*c, o->texture, o->interior));
     for (const auto& c : node.boundedBy) o->boundedBy.push_back(freeze(*c, o->texture, o->interior));
     return o;

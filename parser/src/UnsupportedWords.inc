@@ -84,7 +84,6 @@
 "importance",
 "inside",
 "inside_vector",
-"interior_texture",
 "interpolate",
 "intervals",
 "irid",

@@ -79,6 +79,7 @@ struct LightItem {
 struct ObjectNode {
     Object object; // texture/interior/children of `object` are filled in when frozen
     std::shared_ptr<const TextureItem> texture;
+    std::shared_ptr<const TextureItem> interiorTexture; // interior_texture { }: seen from inside
     std::shared_ptr<const InteriorItem> interior;
     std::vector<std::shared_ptr<ObjectNode>> children;
     std::vector<std::shared_ptr<ObjectNode>> clippedBy;

@@ -74,6 +74,18 @@ Vec3 facingNormal(const Hit& hit, const Ray& ray) {
     return normal;
 }
 
+// The texture a ray sees at a hit: the interior_texture where it meets the surface from inside
+// (its raw normal, after the inverse flag, points along the ray), else the texture.
+const Texture& textureSeen(const Hit& hit, const Ray& ray) {
+    const Primitive& prim = *hit.primitive;
+    if (prim.insideTexture) {
+        Vec3 normal = prim.normalAt(hit);
+        if (prim.inverted) normal = -normal;
+        if (normal.dot(ray.direction) > 0.0) return *prim.insideTexture;
+    }
+    return *prim.texture;
+}
+
 Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rgb& rgb) {
     Rgb reflec = Rgb::Zero();
     if (finish.fresnel) {
@@ -138,7 +150,7 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     SurfaceResponse response;
     const Primitive& prim = *hit.primitive;
     if (!prim.texture) return response;
-    const Texture& texture = *prim.texture;
+    const Texture& texture = textureSeen(hit, ray);
     const Vec3 normal = givenNormal ? *givenNormal : facingNormal(hit, ray);
     const double adc = scene_.settings.adcBailout;
     // Shading shared over a set of points is bounded for one layer only.
@@ -393,8 +405,9 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
             colour = Rgb::Zero();
             return false;
         }
-        Colour c = pigmentAt(p.texture->pigment, hit.point);
-        if (!p.texture->layered()) {
+        const Texture& texture = textureSeen(hit, ray);
+        Colour c = pigmentAt(texture.pigment, hit.point);
+        if (!texture.layered()) {
             if (std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout) {
                 colour = Rgb::Zero();
                 return false;
@@ -404,7 +417,7 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
             // A layered texture lets through what every layer lets through; next to nothing
             // is a full shadow (ComputeShadowTexture, ComputeShadowColour).
             Rgb through = transmitted(c);
-            for (const TextureLayer& l : p.texture->below) through *= transmitted(pigmentAt(l.pigment, hit.point));
+            for (const TextureLayer& l : texture.below) through *= transmitted(pigmentAt(l.pigment, hit.point));
             if (through.abs().sum() / 3.0 < scene_.settings.adcBailout) {
                 colour = Rgb::Zero();
                 return false;

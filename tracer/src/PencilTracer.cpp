@@ -112,7 +112,7 @@ bool outsideSpotCone(const LightSource& light, const Vec3& centre, double radius
 // A surface that sends no rays on: no reflection and nothing to see through.
 bool sendsNoRays(const Primitive& p) {
     if (!p.texture) return true;
-    if (p.texture->layered()) return false; // the layers' reflections and transparency: left to exact shading
+    if (p.texture->layered() || p.insideTexture) return false; // left to exact shading // the layers' reflections and transparency: left to exact shading
     const Finish& f = p.texture->finish;
     return (f.reflectionMax == 0.0).all() && (f.reflectionMin == 0.0).all() && !p.texture->pigment.hasTransparency();
 }
@@ -646,7 +646,7 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
     static const Pigment kNone;
     const CheckerGuard checker(surface.texture ? surface.texture->pigment : kNone,
                                surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr,
-                               surface.texture && surface.texture->layered());
+                               surface.texture && (surface.texture->layered() || surface.insideTexture));
     // Rays hit exactly whose surface sends rays on wait, in compact form, for those rays' colours.
     using Group = PencilFrame::Group;
     using Pending = PencilFrame::Pending;

@@ -67,6 +67,7 @@ struct Primitive {
                               // hierarchy holds it in (a split union's children stand alone) has no_shadow
     bool opaque = true; // no filter or transmit anywhere in its texture
     const Texture* texture = nullptr;
+    const Texture* insideTexture = nullptr; // interior_texture: for rays that meet the surface from inside
     const Interior* interior = nullptr;
     int order = 0; // the top-level object's place in the scene: breaks exact ties between surfaces
     const Primitive* top = nullptr; // the top-level object this primitive belongs to (itself if top-level)

@@ -58,6 +58,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
     Primitive& p = store_.back();
     const bool inverted = o.inverse != invert;
     p.texture = o.texture.get();
+    p.insideTexture = o.interiorTexture.get();
     p.interior = o.interior.get();
     // A parent's no_shadow goes to its children; a union whose children all have it has it.
     bool flag = o.noShadow || path.inherited;
@@ -71,7 +72,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
     p.noShadow = p.noShadowHit; // a CSG node: below, when every child's hits are skipped
     ShadowPath childPath{flag, split, path.heldFlag};
     p.inverted = inverted;
-    p.opaque = !o.texture || o.texture->opaque();
+    p.opaque = (!o.texture || o.texture->opaque()) && (!o.interiorTexture || o.interiorTexture->opaque());
     p.order = order_;
     p.transform = o.transform;
     p.transformed = !o.transform.isIdentity();

@@ -213,6 +213,9 @@ struct Object {
     // Resolved material: never null in a finished Scene (inherited from the CSG parent or the
     // scene's default texture when the object names none).
     std::shared_ptr<const Texture> texture;
+    // interior_texture: the texture of the surface where a ray meets it from inside (null: the
+    // texture); children inherit it as they inherit the texture.
+    std::shared_ptr<const Texture> interiorTexture;
     std::shared_ptr<const Interior> interior;
     std::vector<std::shared_ptr<const Object>> children;  // CSG
     std::vector<std::shared_ptr<const Object>> clippedBy; // clipped_by { ... }
