@@ -376,7 +376,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             auto tex = parseTexture(t);
             node->interiorTexture =
                 node->interiorTexture ? layerTextures(*tex, *node->interiorTexture, languageVersion(), locationOf(t)) : tex;
-            if (!node->texture) error(t, "an interior_texture needs a texture before it (as POV-Ray requires)");
+            node->interiorTextureAt = t;
             break;
         }
         case kw_pigment: {
@@ -473,6 +473,8 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
         }
     }
     if (csg && children == 0 && !options_.skipUnsupported) warning(kw, "CSG object without children");
+    if (node->interiorTexture && !node->texture) // POV-Ray's check, at the end of the object
+        error(node->interiorTextureAt, "an interior_texture needs the object to have a texture of its own too");
     (void)lb;
     return node;
 }

@@ -80,6 +80,7 @@ struct ObjectNode {
     Object object; // texture/interior/children of `object` are filled in when frozen
     std::shared_ptr<const TextureItem> texture;
     std::shared_ptr<const TextureItem> interiorTexture; // interior_texture { }: seen from inside
+    Token interiorTextureAt;
     std::shared_ptr<const InteriorItem> interior;
     std::vector<std::shared_ptr<ObjectNode>> children;
     std::vector<std::shared_ptr<ObjectNode>> clippedBy;
