@@ -468,6 +468,8 @@ Value Interpreter::parseRValue(bool allowObjects) {
 void Interpreter::includeFile(const Token& d) {
     Token nameAt = lookahead();
     std::string name = parseString();
+    // chr(0) can still put a NUL into a computed name; a file system path ends at it.
+    if (name.find('\0') != std::string::npos) error(nameAt, "the include file name contains a NUL character");
     namespace fs = std::filesystem;
     std::vector<std::string> searched;
     std::string found;

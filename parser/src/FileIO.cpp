@@ -103,6 +103,7 @@ void Interpreter::directiveFopen(const Token& d) {
                               typeName(sym->value) + ", at " + sym->declaredAt.str() + ")");
     Token nameAt = lookahead();
     std::string given = parseString();
+    if (given.find('\0') != std::string::npos) error(nameAt, "the file name contains a NUL character");
     Token mode = next();
     auto f = std::make_shared<UserFile>();
     if (mode.is(kw_read)) {

@@ -264,6 +264,9 @@ private:
         for (;;) {
             if (pos_ >= text_.size() || peek() == '\n') fail(line, col, "unterminated string");
             char c = peek();
+            // A NUL would end the string wherever it meets a C interface (a file name opened up
+            // to it, a message cut short): refused, as a \u0000 is below.
+            if (c == '\0') fail(line_, col_, "a NUL character in a string");
             if (c == '"') {
                 advance();
                 break;
@@ -293,6 +296,7 @@ private:
                         if (d < 0) fail(line_, col_, "\\u needs four hexadecimal digits");
                         code = code * 16 + static_cast<unsigned>(d);
                     }
+                    if (code == 0) fail(line_, col_ - 1, "\\u0000 (a NUL character) in a string");
                     for (int i = 0; i < 4; ++i) advance();
                     if (code < 0x80) s += static_cast<char>(code);
                     else if (code < 0x800) s += static_cast<char>(0xC0 | (code >> 6)), s += static_cast<char>(0x80 | (code & 0x3F));
