@@ -199,14 +199,9 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
             } else {
                 unexpected(c, "an object in looks_like");
             }
-            Token close = next();
-            if (!close.is(Punct::RBrace)) {
-                item->unsupported.push_back(Unsupported{"modifiers after the object in looks_like", locationOf(close)});
-                for (int depth = 0; !(depth == 0 && close.is(Punct::RBrace)); close = next()) {
-                    if (close.kind == TokenKind::EndOfInput) unclosed(close, t, open);
-                    if (close.is(Punct::LBrace)) ++depth;
-                    if (close.is(Punct::RBrace)) --depth;
-                }
+            if (!accept(Punct::RBrace)) {
+                item->unsupported.push_back(Unsupported{"modifiers after the object in looks_like", locationOf(lookahead())});
+                skipBlock(open);
             }
             if (node) {
                 node->object.noShadow = true;

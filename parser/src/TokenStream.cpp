@@ -528,7 +528,6 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
         std::size_t base;
         ~Unstack() { stack.resize(base); }
     } unstack{argStack_, base};
-    auto argCount = [&] { return argStack_.size() - base; };
     std::vector<Frame::WriteBack> pendingWriteBacks;
     if (!accept(Punct::RParen)) {
         for (;;) {
@@ -582,7 +581,7 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
             if (lookahead().kind == TokenKind::EndOfInput) unexpected(lookahead(), "')' to end the macro arguments");
         }
     }
-    const std::size_t given = argCount();
+    const std::size_t given = argStack_.size() - base;
     if (given != m.params.size())
         error(name, "macro '" + spelling(name) + "' takes " + std::to_string(m.params.size()) + " parameter" +
                         (m.params.size() == 1 ? "" : "s") + " but " + std::to_string(given) +

@@ -111,19 +111,21 @@ const char* keywordOf(ObjectKind kind) {
     return "?";
 }
 
-Transform DiscShape::frame() const {
-    // Any right-handed frame with z along the normal: the annulus is symmetric about it.
-    Vec3 a = normal.normalized();
+Transform Transform::frame(const Vec3& origin, const Vec3& axis, double radius, double length) {
+    Vec3 a = axis.normalized();
     Vec3 helper = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
     Vec3 u = a.cross(helper).normalized();
     Vec3 v = a.cross(u);
     Transform t;
-    t.matrix.block<3, 1>(0, 0) = u;
-    t.matrix.block<3, 1>(0, 1) = v;
-    t.matrix.block<3, 1>(0, 2) = a;
-    t.matrix.block<3, 1>(0, 3) = centre;
+    t.matrix.block<3, 1>(0, 0) = u * radius;
+    t.matrix.block<3, 1>(0, 1) = v * radius;
+    t.matrix.block<3, 1>(0, 2) = a * length;
+    t.matrix.block<3, 1>(0, 3) = origin;
     t.inverse = t.matrix.inverse();
     return t;
 }
+
+// Any frame with z along the normal serves: the annulus is symmetric about it.
+Transform DiscShape::frame() const { return Transform::frame(centre, normal, 1.0, 1.0); }
 
 } // namespace pencil

@@ -74,6 +74,8 @@ Vec3 facingNormal(const Hit& hit, const Ray& ray) {
     return normal;
 }
 
+namespace {
+
 // The texture a ray sees at a hit: the interior_texture where it meets the surface from inside
 // (its raw normal, after the inverse flag, points along the ray), else the texture.
 const Texture& textureSeen(const Hit& hit, const Ray& ray) {
@@ -85,6 +87,8 @@ const Texture& textureSeen(const Hit& hit, const Ray& ray) {
     }
     return *prim.texture;
 }
+
+} // namespace
 
 Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rgb& rgb) {
     Rgb reflec = Rgb::Zero();

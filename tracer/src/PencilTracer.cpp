@@ -137,9 +137,11 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
 // out once per surface.
 class CheckerGuard {
 public:
-    // A layered texture is never shared: its layers' pigments and lighting are not bounded.
-    CheckerGuard(const Pigment& pigment, const Vec3* planeNormal, bool layered = false)
-        : pigment_(pigment), layered_(layered) {
+    // A texture whose shading is bounded for one layer seen from one side only (layered, or
+    // with an interior texture) is never shared; sendsNoRays keeps such surfaces out of
+    // sub-pencils as well.
+    CheckerGuard(const Pigment& pigment, const Vec3* planeNormal, bool unshared = false)
+        : pigment_(pigment), unshared_(unshared) {
         if (pigment.kind == Pigment::Kind::Solid) return;
         const auto& inv = pigment.transform.inverse;
         for (int k = 0; k < 3; ++k) {
@@ -150,7 +152,7 @@ public:
         }
     }
     bool constantNear(const Vec3& point, double radius) const {
-        if (layered_) return false;
+        if (unshared_) return false;
         if (pigment_.kind == Pigment::Kind::Solid) return true;
         if (pigment_.kind != Pigment::Kind::Checker) return false; // other patterns vary continuously
         const auto& inv = pigment_.transform.inverse;
@@ -167,7 +169,7 @@ public:
 
 private:
     const Pigment& pigment_;
-    bool layered_ = false;
+    bool unshared_ = false;
     double row_[3] = {0, 0, 0}, fullRow_[3] = {0, 0, 0};
 };
 

@@ -36,21 +36,6 @@ bool similarity(const Transform& t, double& scale) {
     return true;
 }
 
-// POV-Ray's canonical space of cones and cylinders: z along the axis, unit radius at z = 1.
-Transform canonicalFrame(const Vec3& origin, const Vec3& axis, double radius, double length) {
-    Vec3 a = axis.normalized();
-    Vec3 helper = std::abs(a.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    Vec3 u = a.cross(helper).normalized();
-    Vec3 v = a.cross(u);
-    Transform t;
-    t.matrix.block<3, 1>(0, 0) = u * radius;
-    t.matrix.block<3, 1>(0, 1) = v * radius;
-    t.matrix.block<3, 1>(0, 2) = a * length;
-    t.matrix.block<3, 1>(0, 3) = origin;
-    t.inverse = t.matrix.inverse();
-    return t;
-}
-
 } // namespace
 
 const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath path) {
@@ -107,7 +92,8 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
         p.kind = PrimitiveKind::Cylinder;
         p.closed = !cy->open;
         Vec3 axis = cy->cap - cy->base;
-        p.transform = canonicalFrame(cy->base, axis, cy->radius, axis.norm()).then(T);
+        // POV-Ray's canonical space of cones and cylinders: z along the axis, unit radius at z = 1.
+        p.transform = Transform::frame(cy->base, axis, cy->radius, axis.norm()).then(T);
         p.bounds = transformedBox(Vec3(-1, -1, 0), Vec3(1, 1, 1), p.transform);
     } else if (auto* cn = std::get_if<ConeShape>(&o.shape)) {
         p.closed = !cn->open;
@@ -117,7 +103,7 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
         Vec3 axis = (apex - base) / len;
         if (std::abs(ra - rb) < kEpsilon) {
             p.kind = PrimitiveKind::Cylinder;
-            p.transform = canonicalFrame(base, axis, ra, len).then(T);
+            p.transform = Transform::frame(base, axis, ra, len).then(T);
         } else {
             if (ra < rb) { // the bigger end at z = 1
                 std::swap(base, apex);
@@ -129,11 +115,11 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
             double tlen = tmpf + len;
             if ((ra - rb) * len / tlen < kEpsilon) {
                 p.kind = PrimitiveKind::Cylinder;
-                p.transform = canonicalFrame(base, axis, ra, len).then(T);
+                p.transform = Transform::frame(base, axis, ra, len).then(T);
             } else {
                 p.kind = PrimitiveKind::Cone;
                 p.coneDist = tmpf / tlen;
-                p.transform = canonicalFrame(origin, axis, ra, tlen).then(T);
+                p.transform = Transform::frame(origin, axis, ra, tlen).then(T);
             }
         }
         p.bounds = transformedBox(Vec3(-1, -1, p.kind == PrimitiveKind::Cone ? p.coneDist : 0.0), Vec3(1, 1, 1),

@@ -38,6 +38,9 @@ struct Transform {
     static Transform axisRotation(const Vec3& axis, double degrees);
     // POV-Ray's matrix <m00..m32>: row-vector convention, 12 numbers.
     static Transform fromPovMatrix(const double m[12]);
+    // A right-handed frame with z along `axis` (scaled by length), x and y perpendicular to it
+    // (scaled by radius), at `origin`: the canonical space of cylinders, cones and discs.
+    static Transform frame(const Vec3& origin, const Vec3& axis, double radius, double length);
 
     // The transform that applies *this first, then next.
     Transform then(const Transform& next) const;
