@@ -60,6 +60,7 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
         << ", \"exact_rays\": " << s.pencil.exactRays << ", \"surface_hits\": " << s.pencil.surfaceHits
         << ", \"paraxial_hits\": " << s.pencil.paraxialHits << ", \"paraxial_fallbacks\": " << s.pencil.paraxialFallbacks
 
+        << ", \"model_lit_rays\": " << s.pencil.modelLitRays
         << ", \"background_rays\": " << s.pencil.backgroundRays
         << ", \"shadow_volumes_clear\": " << s.pencil.shadowVolumesClear
         << ", \"shadow_volumes_blocked\": " << s.pencil.shadowVolumesBlocked
@@ -301,13 +302,15 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          "hits        %llu from matrices sharing their sub-pencil's shading (%llu over the tolerance, "
                          "then exact), %llu exact on a proven "
                          "surface, %llu rays to the background, %llu rays traced exactly, %llu pixels retraced\n"
+                         "lighting    %llu rays lit from a first-order model of their patch's light\n"
                          "matrices    %llu transfer, %llu surface\n"
                          "shadows     %llu volumes clear, %llu with occluders; %llu lights culled (outside a spot cone or behind every point)\n",
                          static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
                          stats.tolerance, static_cast<unsigned long long>(p.paraxialHits),
                          static_cast<unsigned long long>(p.paraxialFallbacks), static_cast<unsigned long long>(p.surfaceHits),
                          static_cast<unsigned long long>(p.backgroundRays), static_cast<unsigned long long>(p.exactRays),
-                         static_cast<unsigned long long>(p.retracedPixels), static_cast<unsigned long long>(p.transferMatrices),
+                         static_cast<unsigned long long>(p.retracedPixels), static_cast<unsigned long long>(p.modelLitRays),
+                         static_cast<unsigned long long>(p.transferMatrices),
                          static_cast<unsigned long long>(p.surfaceMatrices),
                          static_cast<unsigned long long>(p.shadowVolumesClear),
                          static_cast<unsigned long long>(p.shadowVolumesBlocked),

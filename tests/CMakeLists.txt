@@ -14,6 +14,7 @@ add_executable(unit_tests
   unit/TracerTest.cpp
   unit/SystemMatrixTest.cpp
   unit/PencilTest.cpp
+  unit/LinearLightingTest.cpp
   unit/CompareTest.cpp
 )
 target_link_libraries(unit_tests PRIVATE pencil_parser pencil_tracer pencil_compare Catch2::Catch2)

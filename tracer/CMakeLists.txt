@@ -14,6 +14,7 @@ add_library(pencil_tracer
   src/Render.cpp
   src/SceneGeometry.cpp
   src/ShadingBound.cpp
+  src/LinearLighting.cpp
   src/SystemMatrix.cpp
 )
 target_include_directories(pencil_tracer PUBLIC include PRIVATE src)

@@ -164,9 +164,6 @@ bool writeStages(PngSession& s, PngWrite& w) {
     png_color_8 sig{};
     sig.red = sig.green = sig.blue = static_cast<png_byte>(w.bits);
     png_set_sBIT(s.png, s.info, &sig);
-    if (const char* e = std::getenv("PNGLVL")) png_set_compression_level(s.png, std::atoi(e));
-    if (const char* e = std::getenv("PNGFILT")) png_set_filter(s.png, 0, std::atoi(e));
-    if (const char* e = std::getenv("PNGSTRAT")) png_set_compression_strategy(s.png, std::atoi(e));
     // Deflate dominated the writing time at zlib's default (level 6, the filter chosen per row
     // among all five). Level 1 with the Up filter writes a 1280x960 image in a third of the time
     // (8 bits: 0.26 -> 0.09 s CPU, 16 bits: 0.42 -> 0.18 s) for files 8-12 % larger.

@@ -21,6 +21,10 @@ public:
             if (error[k] > 0.0 && steps(value[k], error[k]) > tolerance_) return false;
         return true;
     }
+    // Whether an error e is within the tolerance around any value: a test without the value,
+    // by the encoding's steepest slope (sRGB's 12.92 near black); false where that slope has no
+    // bound (other gamma maps), leaving the decision to within().
+    bool surelyWithin(double e) const { return identity_ && e * (255.0 * 12.92) <= tolerance_; }
     double tolerance() const { return tolerance_; }
 
 private:

@@ -208,13 +208,13 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
         double att = effectiveVersion_ < 3.7 ? 1.0 - (C.filter * max3(rgb) + C.transmit) : 1.0 - C.filter - C.transmit;
 
         Rgb local = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
-        if (finish.diffuse != 0.0 || finish.specular != 0.0 || finish.phong != 0.0)
-            for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
-                if (i < 64 && (hints.culledLights >> i & 1u)) continue;
-                bool clear = i < 64 && (hints.clearLights >> i & 1u);
-                local += lightContribution(scene_.lights[i], clear, hints, hit.point, normal, ray, interiors, C, finish,
-                                           att, counters, scratch, uncertainty);
-            }
+        if (hints.skipLights) {
+            response.albedo = finish.diffuse * att * rgb;
+            response.pigment = C;
+            response.att = att;
+        } else {
+            local += lightsAt(hit.point, normal, ray, interiors, hints, C, finish, att, counters, scratch, uncertainty);
+        }
         if (layer == 0) result = local;
         else result += local * filCol;
 
@@ -257,6 +257,26 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     }
     response.local = result;
     return response;
+}
+
+Rgb ExactTracer::lightsAt(const Vec3& point, const Vec3& normal, const Ray& ray, const InteriorStack& interiors,
+                          const ShadowHints& hints, const Colour& pigment, const Finish& finish, double att,
+                          RayCounters& counters, std::vector<Hit>& scratch, pencils::ShadingUncertainty* u) const {
+    Rgb local = Rgb::Zero();
+    if (finish.diffuse == 0.0 && finish.specular == 0.0 && finish.phong == 0.0) return local;
+    for (std::size_t i = 0; i < scene_.lights.size(); ++i) {
+        if (i < 64 && (hints.culledLights >> i & 1u)) continue;
+        bool clear = i < 64 && (hints.clearLights >> i & 1u);
+        local += lightContribution(scene_.lights[i], clear, hints, point, normal, ray, interiors, pigment, finish, att,
+                                   counters, scratch, u);
+    }
+    return local;
+}
+
+Rgb ExactTracer::lights(const Hit& hit, const Ray& ray, const InteriorStack& interiors, const ShadowHints& hints,
+                        const SurfaceResponse& response, RayCounters& counters, std::vector<Hit>& scratch) const {
+    return lightsAt(hit.point, facingNormal(hit, ray), ray, interiors, hints, response.pigment,
+                    textureSeen(hit, ray).finish, response.att, counters, scratch, nullptr);
 }
 
 Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const ShadowHints& hints, const Vec3& point,

@@ -57,6 +57,11 @@ struct SecondaryRay {
 // it sends on; the colour is `local` plus each secondary ray's term (combine()).
 struct SurfaceResponse {
     Rgb local = Rgb::Zero();
+    // With ShadowHints::skipLights: what the light received is multiplied by, and the pigment
+    // and transparency factor that ExactTracer::lights needs to add the lights itself.
+    Rgb albedo = Rgb::Zero();
+    Colour pigment;
+    double att = 1.0;
     std::array<SecondaryRay, 2> rays;
     int count = 0;
 };
@@ -69,6 +74,10 @@ struct ShadowHints {
     std::uint64_t clearLights = 0;
     std::uint64_t culledLights = 0; // lights known to give nothing here (outside a spotlight's cone)
     const std::vector<const Primitive*>* occluders = nullptr;
+    // The caller adds the lights' part itself (LinearLighting): respond leaves it out of `local`
+    // and gives the albedo it multiplies instead. Only for one-layer textures with a diffuse
+    // finish of brilliance 1 and no highlights, where that part is albedo * sum of the lights.
+    bool skipLights = false;
 };
 
 class ExactTracer {
@@ -85,6 +94,10 @@ public:
     SurfaceResponse respond(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
                             const ShadowHints& hints, RayCounters& counters, std::vector<Hit>& scratch,
                             const Vec3* normal = nullptr, pencils::ShadingUncertainty* uncertainty = nullptr) const;
+    // The lights' part of the shading that respond left out under ShadowHints::skipLights
+    // (`hints` without skipLights decides shadows as respond would have).
+    Rgb lights(const Hit& hit, const Ray& ray, const InteriorStack& interiors, const ShadowHints& hints,
+               const SurfaceResponse& response, RayCounters& counters, std::vector<Hit>& scratch) const;
     // local + sum of coefficient * colour^(1/exponent) over the secondary rays' colours.
     static Rgb combine(const SurfaceResponse& response, const Rgb* colours);
     // One secondary ray's term: coefficient * colour^(1/exponent).
@@ -128,6 +141,9 @@ private:
 
     Rgb shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
               RayCounters& counters, std::vector<Hit>& scratch) const;
+    Rgb lightsAt(const Vec3& point, const Vec3& normal, const Ray& ray, const InteriorStack& interiors,
+                 const ShadowHints& hints, const Colour& pigment, const Finish& finish, double att,
+                 RayCounters& counters, std::vector<Hit>& scratch, pencils::ShadingUncertainty* u) const;
     Rgb lightContribution(const LightSource& light, bool clear, const ShadowHints& hints, const Vec3& point,
                           const Vec3& normal, const Ray& eye, const InteriorStack& interiors, const Colour& pigment,
                           const Finish& finish, double att, RayCounters& counters, std::vector<Hit>& scratch,

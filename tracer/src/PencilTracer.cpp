@@ -2,6 +2,7 @@
 
 #include "ParaxialHit.h"
 #include "PencilVolume.h"
+#include "LinearLighting.h"
 #include "ShadingBound.h"
 
 #include <algorithm>
@@ -115,6 +116,17 @@ bool sendsNoRays(const Primitive& p) {
     if (p.texture->layered() || p.insideTexture) return false; // left to exact shading // the layers' reflections and transparency: left to exact shading
     const Finish& f = p.texture->finish;
     return (f.reflectionMax == 0.0).all() && (f.reflectionMin == 0.0).all() && !p.texture->pigment.hasTransparency();
+}
+
+// The fewest lights for which a linear model of their sum costs less than evaluating them.
+constexpr std::size_t kModelMinLights = 3;
+
+// A surface whose lit part is albedo * (sum of the lights' colour, attenuation and cosine):
+// one layer seen from outside, diffuse with brilliance 1, no highlights (LinearLighting).
+bool lightable(const Primitive& p) {
+    if (!p.texture || p.texture->layered() || p.insideTexture) return false;
+    const Finish& f = p.texture->finish;
+    return f.diffuse > 0.0 && f.brilliance == 1.0 && f.phong == 0.0 && f.specular == 0.0;
 }
 
 // |x^(1/E) - y^(1/E)| for y within e of x, channel by channel.
@@ -462,7 +474,10 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
 
     // Hits: from the system matrices of small sub-pencils (4x4 pixels, each about its own
     // axial ray) where the linear model holds, else exact on the one surface.
-    const bool paraxial = paraxial_ && sendsNoRays(surface) && paraxialQuadric(surface).has_value();
+    // Not on a plane: its exact hit costs less than a prediction, and its light is linearised
+    // per set instead (LinearLighting), which a shared shading's zero-order bound cannot match.
+    const bool paraxial = paraxial_ && sendsNoRays(surface) && surface.kind != PrimitiveKind::Plane &&
+                          paraxialQuadric(surface).has_value();
     const double k = interiors.empty() ? 1.0 : interiors.back()->ior;
     PencilFrame& f = ctx.frame();
     std::vector<Hit>& hits = f.hits;
@@ -524,6 +539,61 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     markPencil(rays, camera, ctx);
     shadeHits(surface, rays, level, interiors, continued, colour, error, ctx);
     return true;
+}
+
+void PencilTracer::lightFromModel(const Primitive& surface, std::vector<PencilRay>& rays,
+                                  const exact::ShadowHints& hints, PencilContext& ctx) const {
+    // One model for the set (at most a camera pencil's 16x16 rays), about the hit nearest the
+    // centroid, for the rays on the same flat primitive facing the same way as the first; they
+    // take their light from it and everything else (pigment, ambient, the rays they send on)
+    // from their own exact hits. Sorting rays into smaller blocks cost more than it won.
+    PencilFrame& f = ctx.frame();
+    const std::size_t n = rays.size();
+    std::size_t ref = 0;
+    while (ref < n && f.state[ref] != 1 && f.state[ref] != 2) ++ref;
+    if (ref == n) return;
+    const Primitive* prim = f.hits[ref].primitive;
+    if (!lightable(*prim) || !(prim->kind == PrimitiveKind::Plane || prim->kind == PrimitiveKind::Disc)) return;
+    const std::vector<const Primitive*> only{&surface};
+    std::vector<std::size_t>& members = f.lightOrder;
+    members.clear();
+    Vec3 normal = Vec3::Zero(), centroid = Vec3::Zero();
+    for (std::size_t i = ref; i < n; ++i) {
+        if (f.state[i] != 1 && f.state[i] != 2) continue;
+        if (f.state[i] == 2) { // predicted: the model needs exact points, cheap on a flat surface
+            ++ctx.stats.surfaceHits;
+            f.state[i] = geometry_.nearestAmong(only, rays[i].ray, exact::kBoundHuge, false, f.hits[i], ctx.scratch, ctx.rays)
+                             ? 1
+                             : 0;
+            if (!f.state[i]) continue;
+        }
+        if (f.hits[i].primitive != prim) continue;
+        const Vec3 facing = exact::facingNormal(f.hits[i], rays[i].ray);
+        if (members.empty()) normal = facing;
+        else if (facing != normal) continue;
+        members.push_back(i);
+        centroid += f.hits[i].point;
+    }
+    if (members.size() < 4) return; // a model costs about as much as a few rays' lights
+    centroid /= static_cast<double>(members.size());
+    std::size_t sample = members[0];
+    double nearest = INFINITY;
+    for (std::size_t i : members) {
+        double d = (f.hits[i].point - centroid).squaredNorm();
+        if (d < nearest) {
+            nearest = d;
+            sample = i;
+        }
+    }
+    const Vec3 p0 = f.hits[sample].point;
+    double radius2 = 0.0;
+    for (std::size_t i : members) radius2 = std::max(radius2, (f.hits[i].point - p0).squaredNorm());
+    LinearLighting model;
+    if (!model.build(scene_.lights, hints.culledLights, p0, normal, std::sqrt(radius2) * (1.0 + 1e-9) + 1e-12)) return;
+    for (std::size_t i : members) {
+        f.litEnergy[i] = model.at(f.hits[i].point, f.litBound[i]);
+        f.lit[i] = 1;
+    }
 }
 
 void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& rays, int level,
@@ -660,6 +730,20 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
     const bool fogged = tracer_.fogged(interiors);
     if (allClear && (!fogged || tracer_.fog().boundable()))
         shadeSubPencils(rays, levelHere, interiors, hints, checker, colour, error, ctx);
+    // Where every light is clear, flat patches of a diffuse surface take their light from a
+    // linear model with a bounded remainder (LinearLighting) instead of evaluating each light.
+    // It pays from three lights on (callgrind, 640x480: 6 lights on a matte floor -14 %
+    // instructions; 2 lights, one a spotlight, on a reflecting floor +1 %).
+    f.lit.assign(n, 0);
+    const std::size_t evaluated =
+        scene_.lights.size() - static_cast<std::size_t>(__builtin_popcountll(hints.culledLights));
+    if (paraxial_ && allClear && !fogged && budget_.tolerance() > 0.0 && evaluated >= kModelMinLights) {
+        f.litEnergy.resize(n);
+        f.litBound.resize(n);
+        lightFromModel(surface, rays, hints, ctx);
+    }
+    exact::ShadowHints modelHints = hints;
+    modelHints.skipLights = true;
     for (std::size_t i = 0; i < n; ++i) {
         const PencilRay& r = rays[i];
         if (state[i] == 3) continue; // coloured with its sub-pencil
@@ -674,11 +758,27 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
                 continue;
             }
         }
-        const exact::SurfaceResponse resp =
-            tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch);
+        exact::SurfaceResponse resp;
+        Rgb localError = Rgb::Zero();
+        if (f.lit[i]) {
+            resp = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, modelHints, ctx.rays, ctx.scratch);
+            const Rgb local = resp.local + resp.albedo * f.litEnergy[i];
+            const Rgb bound = resp.albedo.abs() * f.litBound[i];
+            const Rgb pathBound = r.path.abs() * bound;
+            if ((budget_.surelyWithin(pathBound.maxCoeff()) && local.isFinite().all()) ||
+                budget_.within(r.path * local, pathBound)) {
+                resp.local = local;
+                localError = bound;
+                ++ctx.stats.modelLitRays;
+            } else { // over the tolerance: the lights evaluated after all
+                resp.local += tracer_.lights(hits[i], r.ray, interiors, hints, resp, ctx.rays, ctx.scratch);
+            }
+        } else {
+            resp = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch);
+        }
         if (resp.count == 0) {
             colour[r.slot] = tracer_.fogged(r.ray, interiors, hits[i].depth, resp.local);
-            error[r.slot] = Rgb::Zero();
+            error[r.slot] = localError;
             continue;
         }
         // The rays the surface sends on go to sets of one kind and one interior stack.
@@ -686,6 +786,7 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
         p.slot = r.slot;
         p.ray = i;
         p.local = resp.local;
+        p.localError = localError;
         p.count = resp.count;
         const Interior* key = hits[i].primitive->interior;
         for (int k = 0; k < resp.count; ++k) {
@@ -717,7 +818,7 @@ void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& r
         trace(g.rays, g.level, g.interiors, g.continued, &surface, false, g.colour.data(), g.error.data(), ctx);
     }
     for (const Pending& p : pending) {
-        Rgb c = p.local, e = Rgb::Zero();
+        Rgb c = p.local, e = p.localError;
         for (int k = 0; k < p.count; ++k) {
             const Group& g = f.groups[p.group[k]];
             const Rgb& child = g.colour[p.index[k]];

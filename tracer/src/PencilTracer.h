@@ -51,7 +51,7 @@ struct PencilFrame {
     struct Pending { // a ray waiting for its secondary rays' colours
         int slot = 0, count = 0;
         std::size_t ray = 0; // its index in the set (for the fog over its depth)
-        Rgb local = Rgb::Zero();
+        Rgb local = Rgb::Zero(), localError = Rgb::Zero();
         std::array<Rgb, 2> coefficient;
         std::array<double, 2> exponent{};
         std::array<int, 2> group{}, index{};
@@ -73,6 +73,9 @@ struct PencilFrame {
     std::vector<SubPencil> subPencils;
     std::vector<std::size_t> members;
     std::vector<Pending> pending;
+    std::vector<char> lit;                 // light from a LinearLighting model (litEnergy, litBound)
+    std::vector<Rgb> litEnergy, litBound;
+    std::vector<std::size_t> lightOrder;
     std::vector<Group> groups;
     std::size_t groupCount = 0;
 };
@@ -135,6 +138,8 @@ private:
     // (having written nothing) when it cannot.
     // Shades rays whose hits on `surface` are in the frame's hits/state (exact or from the
     // matrices), their secondary rays traced as sets.
+    // Marks the rays (of the frame's hits) that take their light from a LinearLighting model.
+    void lightFromModel(const Primitive& surface, std::vector<PencilRay>& rays, const exact::ShadowHints& hints, PencilContext& ctx) const;
     void shadeHits(const Primitive& surface, std::vector<PencilRay>& rays, int level, const InteriorStack& interiors,
                    bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     bool shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,

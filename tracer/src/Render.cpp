@@ -94,6 +94,7 @@ void PencilStats::add(const PencilStats& o) {
     surfaceHits += o.surfaceHits;
     paraxialHits += o.paraxialHits;
     paraxialFallbacks += o.paraxialFallbacks;
+    modelLitRays += o.modelLitRays;
     backgroundRays += o.backgroundRays;
     shadowVolumesClear += o.shadowVolumesClear;
     shadowVolumesBlocked += o.shadowVolumesBlocked;

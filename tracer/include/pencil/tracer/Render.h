@@ -31,6 +31,7 @@ struct PencilStats {
     std::uint64_t paraxialHits = 0;     // hits and normals from the system matrices, coloured with their
                                         // sub-pencil's one shading
     std::uint64_t paraxialFallbacks = 0;// predicted, but the shared bound was over the tolerance: exact on the surface
+    std::uint64_t modelLitRays = 0;     // rays lit from a first-order lighting model with a bounded remainder
     std::uint64_t backgroundRays = 0;   // rays of sets that provably meet nothing
     std::uint64_t shadowVolumesClear = 0, shadowVolumesBlocked = 0;
     std::uint64_t lightsCulled = 0;     // (set, light) pairs outside a spotlight's cone: not evaluated
