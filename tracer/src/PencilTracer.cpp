@@ -30,7 +30,7 @@ bool convexSimple(const Primitive& p) {
 
 // The ray of rays[*begin..*end) nearest the mean of their directions (a sub-pencil's axial ray).
 template <class It>
-std::size_t nearestToMean(const std::vector<PencilRay>& rays, It begin, It end) {
+std::size_t nearestToMean(ConstRaySet rays, It begin, It end) {
     Vec3 mean = Vec3::Zero();
     for (It it = begin; it != end; ++it) mean += rays[*it].ray.direction;
     std::size_t best = *begin;
@@ -56,7 +56,7 @@ double outward(const Primitive& p, Vec3 q, Vec3 d) {
 }
 
 // Rays leaving a convex surface outward cannot meet it again (beyond the depth tolerances).
-bool departs(const Primitive& p, const std::vector<PencilRay>& rays) {
+bool departs(const Primitive& p, ConstRaySet rays) {
     if (!convexSimple(p)) return false;
     if (p.kind == PrimitiveKind::Plane) return true;
     for (const PencilRay& r : rays)
@@ -67,7 +67,7 @@ bool departs(const Primitive& p, const std::vector<PencilRay>& rays) {
 // Every hit is on the outside of a convex surface (its facing normal is the outward one), so
 // that a shadow ray leaving it toward a light on that side cannot meet it again. A plane has
 // no inside: a ray leaving it never returns.
-bool seenFromOutside(const Primitive& p, const std::vector<PencilRay>& rays, const std::vector<Hit>& hits,
+bool seenFromOutside(const Primitive& p, ConstRaySet rays, const std::vector<Hit>& hits,
                      const std::vector<char>& state) {
     if (!convexSimple(p)) return false;
     if (p.kind == PrimitiveKind::Plane) return true;
@@ -189,7 +189,7 @@ PencilTracer::PencilTracer(const Scene& scene, const exact::SceneGeometry& geome
                            const ErrorBudget& budget, bool paraxial)
     : scene_(scene), geometry_(geometry), tracer_(tracer), budget_(budget), paraxial_(paraxial) {}
 
-void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, const InteriorStack& interiors,
+void PencilTracer::traceExactly(ConstRaySet rays, int level, const InteriorStack& interiors,
                                 bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     // A few rays together: the objects their cone may meet hold every ray's nearest hit, so
     // each ray searches only those; the hits, grouped by object, are shaded as a proven set
@@ -198,10 +198,8 @@ void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, c
     RayCone cone;
     std::vector<const Primitive*>& listed = f.listed;
     if (rays.size() >= 2) {
-        f.plain.clear();
-        for (const PencilRay& r : rays) f.plain.push_back(r.ray);
         listed.clear();
-        if (coneOfRays(f.plain, cone) && geometry_.objectsMeeting(cone, false, kListLimit, listed)) {
+        if (coneOfRays(rays, rayOf, cone) && geometry_.objectsMeeting(cone, false, kListLimit, listed)) {
             const std::size_t n = rays.size();
             f.listHits.resize(n);
             f.listTops.assign(n, nullptr);
@@ -241,7 +239,7 @@ void PencilTracer::traceExactly(const std::vector<PencilRay>& rays, int level, c
     }
 }
 
-void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+void PencilTracer::trace(RaySet rays, int level, const InteriorStack& interiors, bool continued,
                          const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     // One level deeper in the recursion for the whole of this call.
     struct Deeper {
@@ -252,24 +250,26 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
     PencilFrame& f = ctx.frame();
     // TraceRay's cut-offs, ray by ray: black past max_trace_level or below adc_bailout.
     const Settings& st = scene_.settings;
-    std::vector<PencilRay>& live = f.live;
-    live.clear();
-    for (const PencilRay& r : rays) {
-        if (level >= st.maxTraceLevel || r.weight < st.adcBailout) {
-            colour[r.slot] = Rgb::Zero();
-            error[r.slot] = Rgb::Zero();
-        } else {
-            live.push_back(r);
+    // The set itself where no ray is cut off (the usual case), else a copy of those left.
+    auto cut = [&](const PencilRay& r) { return level >= st.maxTraceLevel || r.weight < st.adcBailout; };
+    RaySet live = rays;
+    if (std::any_of(rays.begin(), rays.end(), cut)) {
+        f.live.clear();
+        for (const PencilRay& r : rays) {
+            if (cut(r)) {
+                colour[r.slot] = Rgb::Zero();
+                error[r.slot] = Rgb::Zero();
+            } else {
+                f.live.push_back(r);
+            }
         }
+        live = RaySet(f.live);
     }
     if (live.empty()) return;
     if (live.size() <= kExactSet) return traceExactly(live, level, interiors, continued, colour, error, ctx);
 
-    std::vector<Ray>& plain = f.plain;
-    plain.clear();
-    for (const PencilRay& r : live) plain.push_back(r.ray);
     RayCone cone;
-    if (!coneOfRays(plain, cone)) return split(live, level, interiors, continued, from, camera, colour, error, ctx);
+    if (!coneOfRays(live, rayOf, cone)) return split(live, level, interiors, continued, from, camera, colour, error, ctx);
     // The central ray finds the surface to prove; then every other object must be out of reach.
     std::size_t central = 0;
     double best = -2.0;
@@ -297,7 +297,7 @@ void PencilTracer::trace(std::vector<PencilRay>& rays, int level, const Interior
         split(live, level, interiors, continued, from, camera, colour, error, ctx);
 }
 
-void PencilTracer::markPencil(const std::vector<PencilRay>& rays, bool camera, PencilContext& ctx) const {
+void PencilTracer::markPencil(ConstRaySet rays, bool camera, PencilContext& ctx) const {
     ++ctx.stats.pencils;
     if (!camera || !ctx.pencilIds) return;
     std::uint32_t id = ctx.nextPencilId++;
@@ -305,7 +305,7 @@ void PencilTracer::markPencil(const std::vector<PencilRay>& rays, bool camera, P
 }
 
 bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitive* surface, const Primitive* from,
-                              const std::vector<PencilRay>& rays, PencilContext& ctx) const {
+                              ConstRaySet rays, PencilContext& ctx) const {
     RayCone reach = cone;
     reach.length = cone.setBack + length * (1.0 + 1e-9) + 1e-9;
     std::vector<const Primitive*>& near = ctx.frame().near;
@@ -317,7 +317,7 @@ bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitiv
     return true;
 }
 
-void PencilTracer::split(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+void PencilTracer::split(RaySet rays, int level, const InteriorStack& interiors, bool continued,
                          const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     int x0 = rays[0].px, x1 = x0, y0 = rays[0].py, y1 = y0;
     for (const PencilRay& r : rays) {
@@ -330,17 +330,15 @@ void PencilTracer::split(std::vector<PencilRay>& rays, int level, const Interior
     ++ctx.stats.splits;
     bool alongX = x1 - x0 >= y1 - y0;
     int mid = alongX ? (x0 + x1) / 2 : (y0 + y1) / 2;
-    PencilFrame& f = ctx.frame();
-    std::vector<PencilRay>& first = f.first;
-    std::vector<PencilRay>& second = f.second;
-    first.clear();
-    second.clear();
-    for (const PencilRay& r : rays) ((alongX ? r.px : r.py) <= mid ? first : second).push_back(r);
-    trace(first, level, interiors, continued, from, camera, colour, error, ctx);
-    trace(second, level, interiors, continued, from, camera, colour, error, ctx);
+    // In place (copies of the halves missed the cache at every level of the quadtree).
+    auto middle = std::partition(rays.begin(), rays.end(),
+                                 [&](const PencilRay& r) { return (alongX ? r.px : r.py) <= mid; });
+    const auto cut = static_cast<std::size_t>(middle - rays.begin());
+    trace(rays.first(cut), level, interiors, continued, from, camera, colour, error, ctx);
+    trace(rays.subspan(cut), level, interiors, continued, from, camera, colour, error, ctx);
 }
 
-double PencilTracer::shareShading(const std::vector<std::size_t>& members, std::size_t sample, std::vector<PencilRay>& rays,
+double PencilTracer::shareShading(const std::vector<std::size_t>& members, std::size_t sample, RaySet rays,
                                   int level, const InteriorStack& interiors, const exact::ShadowHints& hints,
                                   const CheckerGuard& checker, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     // The sample's nominal hit and normal (exact for the axial ray, else from the matrices); each
@@ -401,7 +399,7 @@ double PencilTracer::shareShading(const std::vector<std::size_t>& members, std::
     return worst;
 }
 
-void PencilTracer::shadeSubPencils(std::vector<PencilRay>& rays, int level,
+void PencilTracer::shadeSubPencils(RaySet rays, int level,
                                    const InteriorStack& interiors, const exact::ShadowHints& hints,
                                    const CheckerGuard& checker, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     // A sub-pencil whose rays all came from the matrices is shaded once, at its axial ray's
@@ -430,7 +428,7 @@ void PencilTracer::shadeSubPencils(std::vector<PencilRay>& rays, int level,
     }
 }
 
-bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,
+bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet rays, int level,
                            const InteriorStack& interiors, bool continued, const Primitive* from, bool camera,
                            Rgb* colour, Rgb* error, PencilContext& ctx) const {
     const std::size_t n = rays.size();
@@ -541,7 +539,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, std::v
     return true;
 }
 
-void PencilTracer::lightFromModel(const Primitive& surface, std::vector<PencilRay>& rays,
+void PencilTracer::lightFromModel(const Primitive& surface, RaySet rays,
                                   const exact::ShadowHints& hints, PencilContext& ctx) const {
     // One model for the set (at most a camera pencil's 16x16 rays), about the hit nearest the
     // centroid, for the rays on the same flat primitive facing the same way as the first; they
@@ -596,7 +594,7 @@ void PencilTracer::lightFromModel(const Primitive& surface, std::vector<PencilRa
     }
 }
 
-void PencilTracer::shadeHits(const Primitive& surface, std::vector<PencilRay>& rays, int level,
+void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                              const InteriorStack& interiors, bool continued, Rgb* colour, Rgb* error,
                              PencilContext& ctx) const {
     const int levelHere = continued ? level : level + 1;

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace pencil::pencils {
@@ -34,6 +35,12 @@ struct PencilRay {
     int px = 0, py = 0; // its pixel, to split sets by
     Rgb path = Rgb::Ones(); // what its colour is multiplied by on the way to the pixel
 };
+
+inline const Ray& rayOf(const PencilRay& r) { return r.ray; }
+
+// A set of rays in place: the tracer may reorder them (a split partitions its set).
+using RaySet = std::span<PencilRay>;
+using ConstRaySet = std::span<const PencilRay>;
 
 // The working arrays of one level of the recursion over ray sets, kept per thread and reused
 // (a set's arrays are live while its split halves and secondary rays are traced one level
@@ -56,8 +63,7 @@ struct PencilFrame {
         std::array<double, 2> exponent{};
         std::array<int, 2> group{}, index{};
     };
-    std::vector<PencilRay> live, first, second;
-    std::vector<Ray> plain;
+    std::vector<PencilRay> live;
     std::vector<const Primitive*> near, occluders, found, listed;
     std::vector<PencilRay> groupRays;         // one object's rays of a set traced exactly
     std::vector<exact::Hit> listHits;          // their hits, by ray
@@ -91,6 +97,8 @@ struct PencilContext {
         while (frames.size() <= depth) frames.push_back(std::make_unique<PencilFrame>());
         return *frames[depth];
     }
+    std::vector<PencilRay> tileRays, tileWork; // a camera tile's rays, and the copy traced
+    std::vector<Rgb> tileColour, tileError;
     std::uint32_t* pencilIds = nullptr; // per pixel (of the image), set for camera pencils
     int imageWidth = 0;
     std::uint32_t nextPencilId = 1;
@@ -105,7 +113,7 @@ public:
 
     // Colours and error bounds of `rays`, written to colour[ray.slot] and error[ray.slot].
     // `from`: the object the rays leave (skipped where they cannot meet it again).
-    void trace(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+    void trace(RaySet rays, int level, const InteriorStack& interiors, bool continued,
                const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const;
 
     const ErrorBudget& budget() const { return budget_; }
@@ -117,32 +125,32 @@ private:
     const ErrorBudget& budget_;
     bool paraxial_;
 
-    void traceExactly(const std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+    void traceExactly(ConstRaySet rays, int level, const InteriorStack& interiors, bool continued,
                       Rgb* colour, Rgb* error, PencilContext& ctx) const;
-    void split(std::vector<PencilRay>& rays, int level, const InteriorStack& interiors, bool continued,
+    void split(RaySet rays, int level, const InteriorStack& interiors, bool continued,
                const Primitive* from, bool camera, Rgb* colour, Rgb* error, PencilContext& ctx) const;
-    void markPencil(const std::vector<PencilRay>& rays, bool camera, PencilContext& ctx) const;
+    void markPencil(ConstRaySet rays, bool camera, PencilContext& ctx) const;
     // Shades `members` once at `sample` if the bound holds for all; returns the worst bound in
     // 8-bit steps (infinite where no bound could be given).
-    double shareShading(const std::vector<std::size_t>& members, std::size_t sample, std::vector<PencilRay>& rays,
+    double shareShading(const std::vector<std::size_t>& members, std::size_t sample, RaySet rays,
                         int level, const InteriorStack& interiors, const exact::ShadowHints& hints,
                         const CheckerGuard& checker, Rgb* colour, Rgb* error, PencilContext& ctx) const;
-    void shadeSubPencils(std::vector<PencilRay>& rays, int level,
+    void shadeSubPencils(RaySet rays, int level,
                          const InteriorStack& interiors, const exact::ShadowHints& hints, const CheckerGuard& checker,
                          Rgb* colour, Rgb* error, PencilContext& ctx) const;
     // No object but `surface` (if any) and `from` (if the rays leave it for good) can meet a ray
     // of the cone before depth `length`.
     bool outOfReach(const RayCone& cone, double length, const Primitive* surface, const Primitive* from,
-                    const std::vector<PencilRay>& rays, PencilContext& ctx) const;
+                    ConstRaySet rays, PencilContext& ctx) const;
     // Proves that every ray's first surface is `surface` and shades them, or returns false
     // (having written nothing) when it cannot.
     // Shades rays whose hits on `surface` are in the frame's hits/state (exact or from the
     // matrices), their secondary rays traced as sets.
     // Marks the rays (of the frame's hits) that take their light from a LinearLighting model.
-    void lightFromModel(const Primitive& surface, std::vector<PencilRay>& rays, const exact::ShadowHints& hints, PencilContext& ctx) const;
-    void shadeHits(const Primitive& surface, std::vector<PencilRay>& rays, int level, const InteriorStack& interiors,
+    void lightFromModel(const Primitive& surface, RaySet rays, const exact::ShadowHints& hints, PencilContext& ctx) const;
+    void shadeHits(const Primitive& surface, RaySet rays, int level, const InteriorStack& interiors,
                    bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const;
-    bool shadeOn(const Primitive& surface, const RayCone& cone, std::vector<PencilRay>& rays, int level,
+    bool shadeOn(const Primitive& surface, const RayCone& cone, RaySet rays, int level,
                  const InteriorStack& interiors, bool continued, const Primitive* from, bool camera, Rgb* colour,
                  Rgb* error, PencilContext& ctx) const;
 };

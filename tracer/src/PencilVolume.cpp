@@ -73,20 +73,10 @@ Aabb ShadowCapsule::bounds() const {
 }
 
 bool coneOfRays(const std::vector<Ray>& rays, RayCone& cone) {
-    if (rays.empty()) return false;
-    Vec3 mean = Vec3::Zero(), centre = Vec3::Zero();
-    for (const Ray& r : rays) {
-        mean += r.direction;
-        centre += r.origin;
-    }
-    if (mean.norm() < 1e-12) return false;
-    mean.normalize();
-    centre /= static_cast<double>(rays.size());
-    double cosMin = 1.0, reach = 0.0;
-    for (const Ray& r : rays) {
-        cosMin = std::min(cosMin, r.direction.dot(mean));
-        reach = std::max(reach, (r.origin - centre).norm());
-    }
+    return coneOfRays(rays, [](const Ray& r) -> const Ray& { return r; }, cone);
+}
+
+bool coneOfSpread(const Vec3& mean, const Vec3& centre, double cosMin, double reach, RayCone& cone) {
     if (cosMin < 0.5) return false; // wider than 60 degrees
     // A little extra angle for rounding in the directions.
     double sinA = std::sqrt(std::max(0.0, 1.0 - cosMin * cosMin)) + 1e-9;

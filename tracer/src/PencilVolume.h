@@ -6,6 +6,7 @@
 // in the safe direction (the pencil is split or traced exactly).
 #include "Primitive.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace pencil::pencils {
@@ -36,6 +37,32 @@ struct RayCone {
 // what a ray can travel (POV-Ray's MAX_DISTANCE) plus the set-back. False when the directions
 // spread too far (more than about 60 degrees) for a useful cone.
 bool coneOfRays(const std::vector<Ray>& rays, RayCone& cone);
+
+// The cone from the spread of a set: its unit mean direction, the centre of its origins, the
+// least cosine of a direction from the mean and the largest distance of an origin from the centre.
+bool coneOfSpread(const Vec3& mean, const Vec3& centre, double cosMin, double reach, RayCone& cone);
+
+// coneOfRays over any container whose elements give their ray through rayOf (no copy of the rays).
+template <class Items, class RayOf>
+bool coneOfRays(const Items& items, RayOf rayOf, RayCone& cone) {
+    if (items.empty()) return false;
+    Vec3 mean = Vec3::Zero(), centre = Vec3::Zero();
+    for (const auto& item : items) {
+        const Ray& r = rayOf(item);
+        mean += r.direction;
+        centre += r.origin;
+    }
+    if (mean.norm() < 1e-12) return false;
+    mean.normalize();
+    centre /= static_cast<double>(items.size());
+    double cosMin = 1.0, reach = 0.0;
+    for (const auto& item : items) {
+        const Ray& r = rayOf(item);
+        cosMin = std::min(cosMin, r.direction.dot(mean));
+        reach = std::max(reach, (r.origin - centre).norm());
+    }
+    return coneOfSpread(mean, centre, cosMin, reach, cone);
+}
 
 // The cone from a point light to a ball of radius `radius` around `centre` holding every
 // shaded point of a pencil: it holds every shadow ray of the pencil. False when the light lies

@@ -185,7 +185,8 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         // The whole tile is one camera pencil even where the region cuts it, so that a part of
         // the image is bit-identical to the same pixels of the whole.
         // In 4x4 blocks (the paraxial sub-pencils), row by row within each.
-        std::vector<pencils::PencilRay> rays;
+        std::vector<pencils::PencilRay>& rays = ctx.tileRays; // reused: fresh vectors per tile missed the cache
+        rays.clear();
         const int xEnd = std::min(fb.width, (tx + 1) * kTile), yEnd = std::min(fb.height, (ty + 1) * kTile);
         for (int by = ty * kTile; by < yEnd; by += 4)
             for (int bx = tx * kTile; bx < xEnd; bx += 4)
@@ -203,8 +204,12 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         ctx.imageWidth = fb.width;
         // Pencil ids: unique per tile, so that the picture does not depend on the threads.
         ctx.nextPencilId = static_cast<std::uint32_t>(tile) * 1024u + 1u;
-        std::vector<Rgb> colour(rays.size()), error(rays.size());
-        std::vector<pencils::PencilRay> work = rays;
+        std::vector<Rgb>& colour = ctx.tileColour;
+        std::vector<Rgb>& error = ctx.tileError;
+        colour.resize(rays.size());
+        error.resize(rays.size());
+        std::vector<pencils::PencilRay>& work = ctx.tileWork;
+        work.assign(rays.begin(), rays.end());
         pencilTracer.trace(work, 0, exact::InteriorStack{}, false, nullptr, true, colour.data(), error.data(), ctx);
         for (const pencils::PencilRay& r : rays) {
             if (r.px < xa || r.px >= xb || r.py < ya || r.py >= yb) {
