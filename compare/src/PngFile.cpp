@@ -1,9 +1,9 @@
-#include <cstdlib>
 #include "PngFile.h"
 
 #include "pencil/compare/AtomicFile.h"
 #include "pencil/compare/ColourEncoding.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -149,7 +149,7 @@ struct PngWrite {
     png_uint_32 width = 0, height = 0;
     int bits = 8;
     bool linear = false;
-    std::vector<png_bytep> rows;
+    std::vector<unsigned char> idat; // the zlib stream of the filtered rows
 };
 
 bool writeStages(PngSession& s, PngWrite& w) {
@@ -164,15 +164,65 @@ bool writeStages(PngSession& s, PngWrite& w) {
     png_color_8 sig{};
     sig.red = sig.green = sig.blue = static_cast<png_byte>(w.bits);
     png_set_sBIT(s.png, s.info, &sig);
-    // Deflate dominated the writing time at zlib's default (level 6, the filter chosen per row
-    // among all five). Level 1 with the Up filter writes a 1280x960 image in a third of the time
-    // (8 bits: 0.26 -> 0.09 s CPU, 16 bits: 0.42 -> 0.18 s) for files 8-12 % larger.
-    png_set_compression_level(s.png, Z_BEST_SPEED);
-    png_set_filter(s.png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
     png_write_info(s.png, s.info);
-    png_write_image(s.png, w.rows.data());
-    png_write_end(s.png, nullptr);
+    // The image data compressed beforehand (compressRows), written as chunks of their own.
+    static const png_byte idat[5] = "IDAT", iend[5] = "IEND";
+    png_write_chunk(s.png, idat, w.idat.data(), w.idat.size());
+    png_write_chunk(s.png, iend, nullptr, 0);
     return true;
+}
+
+// The PNG image data of `rows` rows of `rowBytes` bytes: each row with the Up filter, as one
+// zlib stream compressed in parallel. libpng deflates on one thread, and that was most of the
+// writing time (1280x960, 16 bits: 0.09 of 0.72 s); the rows are cut into bands compressed
+// independently at level 1 and joined the way pigz joins them (every band but the last ends
+// on a sync flush, so the raw deflate streams concatenate; the Adler-32 sums combine). Level 1
+// with the Up filter had already cut the time to a third of zlib's default (level 6, the filter
+// chosen per row) for files 8-12 % larger. The bands depend on the height only, so the file is
+// the same for any thread count.
+std::vector<unsigned char> compressRows(const unsigned char* data, std::size_t rows, std::size_t rowBytes) {
+    const std::size_t bands = std::clamp<std::size_t>(rows / 32, 1, 64);
+    struct Band {
+        std::vector<unsigned char> out;
+        uLong adler = 1, length = 0;
+        bool ok = false;
+    };
+    std::vector<Band> band(bands);
+    tbb::parallel_for(std::size_t(0), bands, [&](std::size_t b) {
+        const std::size_t y0 = rows * b / bands, y1 = rows * (b + 1) / bands;
+        std::vector<unsigned char> filtered((y1 - y0) * (rowBytes + 1));
+        for (std::size_t y = y0; y < y1; ++y) {
+            unsigned char* f = filtered.data() + (y - y0) * (rowBytes + 1);
+            const unsigned char* row = data + y * rowBytes;
+            f[0] = 2; // Up: each byte less the byte above (zero above the first row)
+            if (y == 0) std::memcpy(f + 1, row, rowBytes);
+            else
+                for (std::size_t i = 0; i < rowBytes; ++i) f[1 + i] = static_cast<unsigned char>(row[i] - row[i - rowBytes]);
+        }
+        Band& out = band[b];
+        out.length = static_cast<uLong>(filtered.size());
+        out.adler = adler32(1, filtered.data(), static_cast<uInt>(filtered.size()));
+        z_stream z{};
+        if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return;
+        out.out.resize(deflateBound(&z, filtered.size()) + 16);
+        z.next_in = filtered.data();
+        z.avail_in = static_cast<uInt>(filtered.size());
+        z.next_out = out.out.data();
+        z.avail_out = static_cast<uInt>(out.out.size());
+        const int r = deflate(&z, b + 1 == bands ? Z_FINISH : Z_SYNC_FLUSH);
+        out.ok = (b + 1 == bands ? r == Z_STREAM_END : r == Z_OK) && z.avail_in == 0;
+        out.out.resize(out.out.size() - z.avail_out);
+        deflateEnd(&z);
+    });
+    std::vector<unsigned char> stream{0x78, 0x01}; // zlib header: deflate, 32K window, fastest
+    uLong adler = 1;
+    for (const Band& b : band) {
+        if (!b.ok) throw ImageError("cannot compress the PNG image data (out of memory?)");
+        stream.insert(stream.end(), b.out.begin(), b.out.end());
+        adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.length));
+    }
+    for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<unsigned char>(adler >> shift));
+    return stream;
 }
 
 } // namespace
@@ -206,9 +256,7 @@ void writePngFile(const std::string& path, const LinearImage& image, int bits, b
     w.height = static_cast<png_uint_32>(image.height);
     w.bits = bits;
     w.linear = linear;
-    std::size_t rowBytes = std::size_t(image.width) * 3 * bytesPerSample;
-    w.rows.resize(image.height);
-    for (int y = 0; y < image.height; ++y) w.rows[y] = data.data() + y * rowBytes;
+    w.idat = compressRows(data.data(), static_cast<std::size_t>(image.height), std::size_t(image.width) * 3 * bytesPerSample);
 
     writeFileAtomically(path, [&](const std::string& tmp) {
         PngSession s;
