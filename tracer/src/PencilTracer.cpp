@@ -16,8 +16,10 @@ using exact::Hit;
 using exact::PrimitiveKind;
 using exact::SecondaryRay;
 
-// Sets this small are traced ray by ray: a proof would cost more than it saves.
-constexpr std::size_t kExactSet = 16;
+// Sets this small are traced ray by ray (through the objects their cone may meet): a proof
+// would cost more than it saves (callgrind, 1280x960, 8x8 camera pencils: 16 -> 32 rays cut
+// 2-4 % of the instructions on the benchmark scenes).
+constexpr std::size_t kExactSet = 32;
 // Candidate objects looked at before a set counts as too busy to prove.
 constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
 // Objects a set traced exactly may search through (a list this long costs about a BVH search).

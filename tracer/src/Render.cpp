@@ -24,6 +24,11 @@ namespace pencil {
 
 namespace {
 
+// The side of a camera pencil in pixels. Larger pencils fail their proofs more often and their
+// working arrays outgrow the first-level cache (callgrind, 1280x960: 16 -> 8 pixels cut the
+// instructions by 1.5-6 % and the L1 misses by 10-20 % on the benchmark scenes).
+constexpr int kPencilTile = 8;
+
 using Clock = std::chrono::steady_clock;
 
 class ProgressBar {
@@ -135,7 +140,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
 
     const Camera& cam = scene.camera;
     // Pencil mode: each tile is one camera pencil, split where its topology cannot be proven.
-    const int kTile = pencilMode ? 16 : 32;
+    const int kTile = pencilMode ? kPencilTile : 32;
     const int tilesX = (fb.width + kTile - 1) / kTile, tilesY = (fb.height + kTile - 1) / kTile;
     ProgressBar progress(options.progress, tilesX * tilesY);
     tbb::enumerable_thread_specific<pencils::PencilContext> contexts;
