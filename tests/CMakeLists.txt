@@ -17,7 +17,7 @@ add_executable(unit_tests
   unit/LinearLightingTest.cpp
   unit/CompareTest.cpp
 )
-target_link_libraries(unit_tests PRIVATE pencil_parser pencil_tracer pencil_compare Catch2::Catch2)
+target_link_libraries(unit_tests PRIVATE pencil_parser pencil_tracer pencil_compare Catch2::Catch2 TBB::tbb)
 # White-box tests of the lexer use the parser's private headers.
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/parser/src ${PROJECT_SOURCE_DIR}/tracer/src)
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)

@@ -9,13 +9,16 @@
 #include "pencil/compare/Reference.h"
 
 #include <catch2/catch.hpp>
+#include <tbb/global_control.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -214,6 +217,33 @@ TEST_CASE("PNG round trips reproduce every code value", "[compare][io]") {
                 INFO("first difference at sample " << firstDifference(im.rgb, back.rgb));
                 CHECK(sameFloats(im.rgb, back.rgb));
             }
+        }
+    }
+}
+
+TEST_CASE("PNG image data compressed in bands: a tall image round trips, the same file for any thread count",
+          "[compare][io]") {
+    TempDir dir;
+    // 1000 rows: many bands of rows deflated apart and joined into one zlib stream.
+    LinearImage im = solid(37, 1000, 0.0f);
+    for (std::size_t i = 0; i < im.rgb.size(); ++i) im.rgb[i] = float((i * 7919u) % 65536u) / 65535.0f;
+    for (int bits : {8, 16}) {
+        DYNAMIC_SECTION(bits << " bits") {
+            std::string many = dir / "many.png", one = dir / "one.png";
+            writePng(many, im, bits, true);
+            {
+                tbb::global_control single(tbb::global_control::max_allowed_parallelism, 1);
+                writePng(one, im, bits, true);
+            }
+            LinearImage back = readImage(many);
+            REQUIRE(back.height == 1000);
+            const float q = bits == 8 ? 255.0f : 65535.0f;
+            double worst = 0;
+            for (std::size_t i = 0; i < im.rgb.size(); ++i) worst = std::max(worst, double(std::abs(back.rgb[i] - im.rgb[i])));
+            CHECK(worst <= 0.5 / q + 1e-7);
+            std::ifstream a(many, std::ios::binary), b(one, std::ios::binary);
+            std::string bytesA((std::istreambuf_iterator<char>(a)), {}), bytesB((std::istreambuf_iterator<char>(b)), {});
+            CHECK(bytesA == bytesB);
         }
     }
 }
