@@ -54,6 +54,7 @@ ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry)
     const Colour& bg = scene.settings.background;
     // No alpha channel is written, so the background's transmit is pre-multiplied.
     background_ = bg.rgb() * (1.0 - bg.transmit);
+    for (const LightSource& light : scene.lights) spotCones_.push_back(light.spotlight ? spotCosines(light) : SpotCosines{});
 }
 
 Rgb ExactTracer::trace(const Ray& ray, double weight, int level, const InteriorStack& interiors, bool continued,
@@ -117,13 +118,20 @@ Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rg
     return reflec;
 }
 
+SpotCosines spotCosines(const LightSource& light) {
+    return {std::cos(light.radius * M_PI / 180.0), std::cos(light.falloff * M_PI / 180.0)};
+}
+
 double lightAttenuation(const LightSource& light, double cosSpot, double distance) {
+    return lightAttenuation(light, light.spotlight ? spotCosines(light) : SpotCosines{}, cosSpot, distance);
+}
+
+double lightAttenuation(const LightSource& light, const SpotCosines& cone, double cosSpot, double distance) {
     double a = 1.0;
     if (light.spotlight) {
         if (cosSpot <= 0.0) return 0.0;
         a = std::pow(cosSpot, light.tightness);
-        double cosRadius = std::cos(light.radius * M_PI / 180.0), cosFalloff = std::cos(light.falloff * M_PI / 180.0);
-        if (cosRadius > 0.0 && cosSpot < cosRadius) a *= cubicSpline(cosFalloff, cosRadius, cosSpot);
+        if (cone.radius > 0.0 && cosSpot < cone.radius) a *= cubicSpline(cone.falloff, cone.radius, cosSpot);
     }
     if (a > 0.0 && light.fadePower > 0.0 && std::abs(light.fadeDistance) > kEpsilon)
         a *= 2.0 / (1.0 + std::pow(distance / light.fadeDistance, light.fadePower));
@@ -304,7 +312,7 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
         dL = 0.0;
     }
     const double cosSpot = light.spotlight ? -toLight.dot(spotDir) : 1.0;
-    const double a = lightAttenuation(light, cosSpot, distance);
+    const double a = lightAttenuation(light, spotCones_[static_cast<std::size_t>(&light - scene_.lights.data())], cosSpot, distance);
     Rgb lightColour = light.colour * a;
     const double cosLight = normal.dot(toLight);
     double dA = 0.0, dc = 0.0;

@@ -80,6 +80,11 @@ struct ShadowHints {
     bool skipLights = false;
 };
 
+// The cosines of a spotlight's radius and falloff angles.
+struct SpotCosines {
+    double radius = 0, falloff = 0;
+};
+
 class ExactTracer {
 public:
     ExactTracer(const Scene& scene, const SceneGeometry& geometry);
@@ -138,6 +143,7 @@ private:
     double effectiveVersion_;
     Rgb background_;
     SceneFog fog_;
+    std::vector<SpotCosines> spotCones_; // by light
 
     Rgb shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
               RayCounters& counters, std::vector<Hit>& scratch) const;
@@ -163,6 +169,10 @@ Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rg
 // Spotlight cone and distance fade (Attenuate_Light) for a light at `distance` whose axis makes
 // cosine `cosSpot` with the direction from the light to the point (ignored for other lights).
 double lightAttenuation(const LightSource& light, double cosSpot, double distance);
+// The same with the cosines of the spotlight's radius and falloff worked out beforehand (two
+// cosines per call were a tenth of the lighting on a spotlit floor).
+SpotCosines spotCosines(const LightSource& light);
+double lightAttenuation(const LightSource& light, const SpotCosines& cone, double cosSpot, double distance);
 // POV-Ray's empirical metallic term for a cosine, and the light colour it tints.
 double metallicF(double cosine);
 
