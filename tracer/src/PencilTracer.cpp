@@ -1,8 +1,8 @@
 #include "PencilTracer.h"
 
+#include "LinearLighting.h"
 #include "ParaxialHit.h"
 #include "PencilVolume.h"
-#include "LinearLighting.h"
 #include "ShadingBound.h"
 
 #include <algorithm>
@@ -112,10 +112,15 @@ bool outsideSpotCone(const LightSource& light, const Vec3& centre, double radius
     return nearest > std::min(light.falloff * M_PI / 180.0, M_PI / 2) + 1e-9;
 }
 
+// One texture layer, seen from either side: the only textures whose shading pencil mode bounds
+// or models (the layers' reflections and transparency, and an interior texture, are left to
+// exact shading).
+bool oneLayer(const Primitive& p) { return p.texture && !p.texture->layered() && !p.insideTexture; }
+
 // A surface that sends no rays on: no reflection and nothing to see through.
 bool sendsNoRays(const Primitive& p) {
     if (!p.texture) return true;
-    if (p.texture->layered() || p.insideTexture) return false; // left to exact shading // the layers' reflections and transparency: left to exact shading
+    if (!oneLayer(p)) return false;
     const Finish& f = p.texture->finish;
     return (f.reflectionMax == 0.0).all() && (f.reflectionMin == 0.0).all() && !p.texture->pigment.hasTransparency();
 }
@@ -126,7 +131,7 @@ constexpr std::size_t kModelMinLights = 3;
 // A surface whose lit part is albedo * (sum of the lights' colour, attenuation and cosine):
 // one layer seen from outside, diffuse with brilliance 1, no highlights (LinearLighting).
 bool lightable(const Primitive& p) {
-    if (!p.texture || p.texture->layered() || p.insideTexture) return false;
+    if (!oneLayer(p)) return false;
     const Finish& f = p.texture->finish;
     return f.diffuse > 0.0 && f.brilliance == 1.0 && f.phong == 0.0 && f.specular == 0.0;
 }
@@ -541,33 +546,24 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
     return true;
 }
 
-void PencilTracer::lightFromModel(const Primitive& surface, RaySet rays,
-                                  const exact::ShadowHints& hints, PencilContext& ctx) const {
-    // One model for the set (at most a camera pencil's 16x16 rays), about the hit nearest the
-    // centroid, for the rays on the same flat primitive facing the same way as the first; they
-    // take their light from it and everything else (pigment, ambient, the rays they send on)
-    // from their own exact hits. Sorting rays into smaller blocks cost more than it won.
+void PencilTracer::lightFromModel(ConstRaySet rays, const exact::ShadowHints& hints, PencilContext& ctx) const {
+    // One model for the set (at most a camera pencil's 8x8 rays), about the hit nearest the
+    // centroid, for the rays hit exactly on the same flat primitive facing the same way as the
+    // first; they take their light from it and everything else (pigment, ambient, the rays they
+    // send on) from their own exact hits. Sorting rays into smaller blocks cost more than it
+    // won. (Flat surfaces take no paraxial predictions, so their hits are all exact.)
     PencilFrame& f = ctx.frame();
     const std::size_t n = rays.size();
     std::size_t ref = 0;
-    while (ref < n && f.state[ref] != 1 && f.state[ref] != 2) ++ref;
+    while (ref < n && f.state[ref] != 1) ++ref;
     if (ref == n) return;
     const Primitive* prim = f.hits[ref].primitive;
     if (!lightable(*prim) || !(prim->kind == PrimitiveKind::Plane || prim->kind == PrimitiveKind::Disc)) return;
-    const std::vector<const Primitive*> only{&surface};
     std::vector<std::size_t>& members = f.lightOrder;
     members.clear();
     Vec3 normal = Vec3::Zero(), centroid = Vec3::Zero();
     for (std::size_t i = ref; i < n; ++i) {
-        if (f.state[i] != 1 && f.state[i] != 2) continue;
-        if (f.state[i] == 2) { // predicted: the model needs exact points, cheap on a flat surface
-            ++ctx.stats.surfaceHits;
-            f.state[i] = geometry_.nearestAmong(only, rays[i].ray, exact::kBoundHuge, false, f.hits[i], ctx.scratch, ctx.rays)
-                             ? 1
-                             : 0;
-            if (!f.state[i]) continue;
-        }
-        if (f.hits[i].primitive != prim) continue;
+        if (f.state[i] != 1 || f.hits[i].primitive != prim) continue;
         const Vec3 facing = exact::facingNormal(f.hits[i], rays[i].ray);
         if (members.empty()) normal = facing;
         else if (facing != normal) continue;
@@ -718,7 +714,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
     static const Pigment kNone;
     const CheckerGuard checker(surface.texture ? surface.texture->pigment : kNone,
                                surface.kind == PrimitiveKind::Plane ? &surface.normal : nullptr,
-                               surface.texture && (surface.texture->layered() || surface.insideTexture));
+                               surface.texture && !oneLayer(surface));
     // Rays hit exactly whose surface sends rays on wait, in compact form, for those rays' colours.
     using Group = PencilFrame::Group;
     using Pending = PencilFrame::Pending;
@@ -740,7 +736,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
     if (paraxial_ && allClear && !fogged && budget_.tolerance() > 0.0 && evaluated >= kModelMinLights) {
         f.litEnergy.resize(n);
         f.litBound.resize(n);
-        lightFromModel(surface, rays, hints, ctx);
+        lightFromModel(rays, hints, ctx);
     }
     exact::ShadowHints modelHints = hints;
     modelHints.skipLights = true;

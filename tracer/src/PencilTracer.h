@@ -97,7 +97,7 @@ struct PencilContext {
         while (frames.size() <= depth) frames.push_back(std::make_unique<PencilFrame>());
         return *frames[depth];
     }
-    std::vector<PencilRay> tileRays, tileWork; // a camera tile's rays, and the copy traced
+    std::vector<PencilRay> tileRays; // a camera tile's rays
     std::vector<Rgb> tileColour, tileError;
     std::uint32_t* pencilIds = nullptr; // per pixel (of the image), set for camera pencils
     int imageWidth = 0;
@@ -147,7 +147,7 @@ private:
     // Shades rays whose hits on `surface` are in the frame's hits/state (exact or from the
     // matrices), their secondary rays traced as sets.
     // Marks the rays (of the frame's hits) that take their light from a LinearLighting model.
-    void lightFromModel(const Primitive& surface, RaySet rays, const exact::ShadowHints& hints, PencilContext& ctx) const;
+    void lightFromModel(ConstRaySet rays, const exact::ShadowHints& hints, PencilContext& ctx) const;
     void shadeHits(const Primitive& surface, RaySet rays, int level, const InteriorStack& interiors,
                    bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     bool shadeOn(const Primitive& surface, const RayCone& cone, RaySet rays, int level,

@@ -213,9 +213,9 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         std::vector<Rgb>& error = ctx.tileError;
         colour.resize(rays.size());
         error.resize(rays.size());
-        std::vector<pencils::PencilRay>& work = ctx.tileWork;
-        work.assign(rays.begin(), rays.end());
-        pencilTracer.trace(work, 0, exact::InteriorStack{}, false, nullptr, true, colour.data(), error.data(), ctx);
+        // The tracer reorders the set; each ray keeps its pixel and slot, which is all the loop
+        // below reads.
+        pencilTracer.trace(rays, 0, exact::InteriorStack{}, false, nullptr, true, colour.data(), error.data(), ctx);
         for (const pencils::PencilRay& r : rays) {
             if (r.px < xa || r.px >= xb || r.py < ya || r.py >= yb) {
                 fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
