@@ -26,14 +26,14 @@ Rgb interiorFade(const Interior& in, double depth) {
     return in.fadeColour + (1.0 - in.fadeColour) / k;
 }
 
+} // namespace
+
 double cubicSpline(double low, double high, double pos) {
     if (pos < low) return 0.0;
     if (pos >= high) return 1.0;
     pos = (pos - low) / (high - low);
     return (3 - 2 * pos) * pos * pos;
 }
-
-} // namespace
 
 // The empirical Fresnel-like term POV-Ray uses for "metallic" (x: angle / 90 degrees).
 double metallicF(double cosine) {

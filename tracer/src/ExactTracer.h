@@ -172,6 +172,8 @@ double lightAttenuation(const LightSource& light, double cosSpot, double distanc
 // The same with the cosines of the spotlight's radius and falloff worked out beforehand (two
 // cosines per call were a tenth of the lighting on a spotlit floor).
 SpotCosines spotCosines(const LightSource& light);
+// The spotlight's smooth step between its falloff and radius cosines (0 below low, 1 from high).
+double cubicSpline(double low, double high, double pos);
 double lightAttenuation(const LightSource& light, const SpotCosines& cone, double cosSpot, double distance);
 // POV-Ray's empirical metallic term for a cosine, and the light colour it tints.
 double metallicF(double cosine);

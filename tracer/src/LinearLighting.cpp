@@ -21,16 +21,13 @@ struct SpotTerms {
 
 bool spotTerms(const LightSource& light, double c0, double lo, double hi, SpotTerms& out) {
     const double t = light.tightness;
-    const double cr = std::cos(light.radius * M_PI / 180.0), cf = std::cos(light.falloff * M_PI / 180.0);
+    const exact::SpotCosines cone = exact::spotCosines(light);
+    const double cr = cone.radius, cf = cone.falloff;
     const bool spline = cr > 0.0; // lightAttenuation applies the spline only then
     const double w = cr - cf;
-    // The spline s on [cf, cr): s = (3 - 2u) u^2, u = (c - cf) / w; 1 from cr on, 0 below cf.
-    auto s = [&](double c) {
-        if (!spline || c >= cr) return 1.0;
-        if (c < cf) return 0.0;
-        double u = (c - cf) / w;
-        return (3 - 2 * u) * u * u;
-    };
+    // The spline s on [cf, cr) as lightAttenuation applies it: s = (3 - 2u) u^2, u = (c - cf) / w;
+    // 1 from cr on, 0 below cf.
+    auto s = [&](double c) { return !spline || c >= cr ? 1.0 : exact::cubicSpline(cf, cr, c); };
     double s1 = 0, s2 = 0; // bounds of |s'| = 6 u (1 - u) / w and |s''| = |6 - 12 u| / w^2 on the interval
     if (spline && lo < cr) {
         if (!(w > 0.0)) return false; // a step where falloff is inside radius: no derivative
