@@ -236,13 +236,14 @@ void writePngFile(const std::string& path, const LinearImage& image, int bits, b
     unsigned maxValue = bits == 16 ? 65535u : 255u;
     std::size_t bytesPerSample = bits / 8, n = image.rgb.size();
     std::vector<unsigned char> data(n * bytesPerSample);
-    // Rows are encoded in parallel (the sRGB power per sample was a third of the writing time).
+    // Rows are encoded in parallel, sRGB through the quantiser's table.
+    const SrgbQuantiser* srgb = linear ? nullptr : &SrgbQuantiser::forMax(maxValue);
     std::size_t rowSamples = std::size_t(3) * image.width;
     tbb::parallel_for(tbb::blocked_range<int>(0, image.height), [&](const tbb::blocked_range<int>& rows) {
         for (std::size_t i = rows.begin() * rowSamples; i < rows.end() * rowSamples; ++i) {
             float v = image.rgb[i];
             if (std::isnan(v)) v = 0.0f; // clip() leaves NaN undefined; black is the safe reading
-            unsigned q = quantise(linear ? v : srgbEncode(v), maxValue);
+            unsigned q = srgb ? (*srgb)(v) : quantise(v, maxValue);
             if (bits == 16) {
                 data[2 * i] = static_cast<unsigned char>(q >> 8);
                 data[2 * i + 1] = static_cast<unsigned char>(q & 0xff);

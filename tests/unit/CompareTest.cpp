@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -196,6 +197,39 @@ std::string pencilExecutable() {
 std::string shellQuoted(const std::string& s) { return "'" + s + "'"; }
 
 } // namespace
+
+// --- Encoding -------------------------------------------------------------------------------
+
+TEST_CASE("the sRGB quantiser gives quantise(srgbEncode(v)) for every float it is asked about", "[compare][encoding]") {
+    for (unsigned maxValue : {255u, 65535u}) {
+        const SrgbQuantiser& q = SrgbQuantiser::forMax(maxValue);
+        auto reference = [&](float v) { return quantise(srgbEncode(v), maxValue); };
+        std::size_t checked = 0, mismatches = 0;
+        auto check = [&](float v) {
+            ++checked;
+            if (q(v) != reference(v)) ++mismatches;
+        };
+        // Around every level's edge, where a table built wrong would be off by one: the 9
+        // floats each side of the exact inverse of the encoding at the edge.
+        for (unsigned k = 1; k <= maxValue; ++k) {
+            double edge = (k - 0.5) / maxValue;
+            float v = static_cast<float>(edge <= 0.04045 ? edge / 12.92 : std::pow((edge + 0.055) / 1.055, 2.4));
+            for (int s = 0; s < 9; ++s) v = std::nextafter(v, -1.0f);
+            for (int s = 0; s < 19; ++s, v = std::nextafter(v, 2.0f)) check(v);
+        }
+        // A sweep over the bit patterns of [0, 1] and beyond, and the special values.
+        for (std::uint32_t bits = 0; bits <= 0x3f900000u; bits += 997) {
+            float v;
+            std::memcpy(&v, &bits, sizeof v);
+            check(v);
+            check(-v);
+        }
+        for (float v : {0.0f, -0.0f, 1.0f, 2.0f, 1e30f, -1e30f, INFINITY, -INFINITY}) check(v);
+        INFO("levels " << maxValue << ": " << mismatches << " of " << checked << " differ");
+        CHECK(mismatches == 0);
+        CHECK(q(NAN) == 0);
+    }
+}
 
 // --- Round trips ----------------------------------------------------------------------------
 
