@@ -61,6 +61,7 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
         << ", \"paraxial_hits\": " << s.pencil.paraxialHits << ", \"paraxial_fallbacks\": " << s.pencil.paraxialFallbacks
 
         << ", \"model_lit_rays\": " << s.pencil.modelLitRays
+        << ", \"model_coloured_rays\": " << s.pencil.modelColouredRays
         << ", \"background_rays\": " << s.pencil.backgroundRays
         << ", \"shadow_volumes_clear\": " << s.pencil.shadowVolumesClear
         << ", \"shadow_volumes_blocked\": " << s.pencil.shadowVolumesBlocked
@@ -302,7 +303,8 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          "hits        %llu from matrices sharing their sub-pencil's shading (%llu over the tolerance, "
                          "then exact), %llu exact on a proven "
                          "surface, %llu rays to the background, %llu rays traced exactly, %llu pixels retraced\n"
-                         "lighting    %llu rays lit from a first-order model of their patch's light\n"
+                         "lighting    %llu rays lit from a first-order model of their patch's light (%llu of them on flat "
+                         "patches whose reflections provably meet nothing, sending no ray on)\n"
                          "matrices    %llu transfer, %llu surface\n"
                          "shadows     %llu volumes clear, %llu with occluders; %llu lights culled (outside a spot cone or behind every point)\n",
                          static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
@@ -310,6 +312,7 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          static_cast<unsigned long long>(p.paraxialFallbacks), static_cast<unsigned long long>(p.surfaceHits),
                          static_cast<unsigned long long>(p.backgroundRays), static_cast<unsigned long long>(p.exactRays),
                          static_cast<unsigned long long>(p.retracedPixels), static_cast<unsigned long long>(p.modelLitRays),
+                         static_cast<unsigned long long>(p.modelColouredRays),
                          static_cast<unsigned long long>(p.transferMatrices),
                          static_cast<unsigned long long>(p.surfaceMatrices),
                          static_cast<unsigned long long>(p.shadowVolumesClear),

@@ -4,6 +4,7 @@
 #include "ExactTracer.h"
 #include "LinearLighting.h"
 #include "TestScene.h"
+#include "pencil/tracer/Render.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -153,5 +154,76 @@ TEST_CASE("linear lighting: refused where a light could switch off within the pa
         CHECK_FALSE(LinearLighting().build(patch.scene.lights, 0, Vec3::Zero(), normal, 0.05));
         // Unless it is culled for the patch.
         CHECK(LinearLighting().build(patch.scene.lights, 1, Vec3::Zero(), normal, 0.05));
+    }
+}
+
+namespace {
+
+// A reflecting checker floor seen from above under a point light and a spotlight, rendered in
+// both modes; `extra` adds to the scene.
+struct FloorRenders {
+    Framebuffer pencil, exact;
+    RenderStats pencilStats, exactStats;
+    explicit FloorRenders(const std::string& extra, int maxTrace = 5) {
+        const Scene scene = test::parseText("global_settings { assumed_gamma 1 max_trace_level " + std::to_string(maxTrace) +
+                                            " }\n" + R"(
+            camera { location <0, 3, -4> look_at <0, 0, 0.5> angle 50 }
+            light_source { <-6, 9, -7> color rgb 0.9 }
+            light_source { <5, 7, -3> color rgb <1, 0.95, 0.85> * 0.6
+                           spotlight point_at <0, 0.8, 0> radius 18 falloff 30 tightness 5 }
+            background { color rgb <0.55, 0.7, 0.9> }
+            plane { y, 0 pigment { checker color rgb 0.85 color rgb 0.15 scale 0.75 }
+                    finish { ambient 0.08 diffuse 0.75 reflection 0.3 } }
+            )" + extra)
+                                .scene;
+        RenderOptions o;
+        o.width = 160; // pencils of 8x8 pixels: at this size most of the floor's are within the
+        o.height = 120; // tolerance; larger pencils' quadratic bounds grow past it
+        o.threads = 1;
+        pencil = renderPencil(scene, o, &pencilStats);
+        exact = renderExact(scene, o, &exactStats);
+    }
+    // The largest |pencil - exact| over the pencil's bound, after float storage (every channel
+    // with a nonzero difference must have a bound holding it).
+    double worstOverBound() const {
+        double worst = 0;
+        for (std::size_t i = 0; i < pencil.rgb.size(); ++i) {
+            const double d = std::abs(double(pencil.rgb[i]) - exact.rgb[i]);
+            const double allowed = pencil.error[i] + 1e-6 * std::abs(exact.rgb[i]) + 1e-9;
+            worst = std::max(worst, d / allowed);
+        }
+        return worst;
+    }
+};
+
+} // namespace
+
+TEST_CASE("flat patches whose reflections meet nothing take their colour from the model, within its bound",
+          "[pencil]") {
+    const std::size_t pixels = 160 * 120;
+    SECTION("an open floor: most rays send nothing on, and the reflected background is exact") {
+        FloorRenders r("");
+        CHECK(r.pencilStats.pencil.modelColouredRays > pixels / 2);
+        CHECK(r.pencilStats.pencil.modelColouredRays == r.pencilStats.pencil.modelLitRays);
+        // The reflections are still counted as sent, as exact tracing sends them.
+        CHECK(r.pencilStats.reflectionRays == r.exactStats.reflectionRays);
+        CHECK(r.worstOverBound() <= 1.0);
+        // The model's bound is a prediction, not a blanket: the floor's error stays under the
+        // tolerance but is not zero.
+        double largest = 0;
+        for (float e : r.pencil.error) largest = std::max(largest, double(e));
+        CHECK(largest > 0);
+    }
+    SECTION("a ball over the floor: rays whose reflections may meet it are shaded the usual way") {
+        FloorRenders open("");
+        FloorRenders ball("sphere { <0, 0.8, 0.5>, 0.6 pigment { rgb <0.9, 0.2, 0.2> } }");
+        CHECK(ball.pencilStats.pencil.modelColouredRays > 0);
+        CHECK(ball.pencilStats.pencil.modelColouredRays < open.pencilStats.pencil.modelColouredRays);
+        CHECK(ball.worstOverBound() <= 1.0);
+    }
+    SECTION("past max_trace_level the reflections are cut off, as exact tracing cuts them") {
+        FloorRenders r("", 1);
+        CHECK(r.pencilStats.pencil.modelColouredRays > pixels / 2);
+        CHECK(r.worstOverBound() <= 1.0);
     }
 }

@@ -155,6 +155,25 @@ Rgb ExactTracer::combine(const SurfaceResponse& r, const Rgb* colours) {
     return result;
 }
 
+LayerTerms ExactTracer::layerTerms(const Pigment& pigment, const Finish& finish, const Vec3& point, double cosIncidence,
+                                   double fresnelIor) const {
+    LayerTerms t;
+    t.pigment = pigmentAt(pigment, point);
+    const Rgb rgb = t.pigment.rgb();
+    // Reflectivity (ComputeReflectivity) and what scales the reflection ray's weight.
+    const bool reflective = (finish.reflectionMax != 0.0).any() || (finish.reflectionMin != 0.0).any();
+    if (reflective) {
+        t.reflec = reflectivity(finish, cosIncidence, fresnelIor, rgb);
+        t.reflectionScale = finish.fresnel ? max3(t.reflec) : std::max(max3(finish.reflectionMax), max3(finish.reflectionMin));
+    }
+    // The layer's own brightness is reduced when it is transparent.
+    const Colour& C = t.pigment;
+    t.att = effectiveVersion_ < 3.7 ? 1.0 - (C.filter * max3(rgb) + C.transmit) : 1.0 - C.filter - C.transmit;
+    t.local = rgb * finish.ambient * scene_.settings.ambientLight * t.att + rgb * finish.emission * t.att;
+    t.albedo = finish.diffuse * t.att * rgb;
+    return t;
+}
+
 SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weight, int level,
                                      const InteriorStack& interiors, const ShadowHints& hints, RayCounters& counters,
                                      std::vector<Hit>& scratch, const Vec3* givenNormal,
@@ -197,27 +216,19 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     for (std::size_t layer = 0; layer < layers && (layer == 0 || trans > adc); ++layer) {
         const Pigment& pigment = layer == 0 ? texture.pigment : texture.below[layer - 1].pigment;
         const Finish& finish = layer == 0 ? texture.finish : texture.below[layer - 1].finish;
-        const Colour C = pigmentAt(pigment, hit.point);
-        const Rgb rgb = C.rgb();
-
-        // Reflectivity (ComputeReflectivity) and the reflection ray's weight.
-        const bool reflective = (finish.reflectionMax != 0.0).any() || (finish.reflectionMin != 0.0).any();
-        const Rgb reflec = reflective ? reflectivity(finish, cosIncidence, finish.fresnel ? fresnelIor() : 1.0, rgb)
-                                      : Rgb(Rgb::Zero());
+        const LayerTerms t = layerTerms(pigment, finish, hit.point, cosIncidence, finish.fresnel ? fresnelIor() : 1.0);
+        const Colour& C = t.pigment;
+        const Rgb& reflec = t.reflec;
         if ((reflec != 0.0).any()) {
-            double w = weight * trans *
-                       (finish.fresnel ? max3(reflec) : std::max(max3(finish.reflectionMax), max3(finish.reflectionMin)));
-            LayerReflection r{reflec, w, finish.reflectionExponent};
+            LayerReflection r{reflec, weight * trans * t.reflectionScale, finish.reflectionExponent};
             if (reflectionCount < static_cast<int>(reflections.size())) reflections[reflectionCount++] = r;
             else moreReflections.push_back(r);
         }
 
-        // The layer's own brightness is reduced when it is transparent.
-        double att = effectiveVersion_ < 3.7 ? 1.0 - (C.filter * max3(rgb) + C.transmit) : 1.0 - C.filter - C.transmit;
-
-        Rgb local = rgb * finish.ambient * scene_.settings.ambientLight * att + rgb * finish.emission * att;
+        Rgb local = t.local;
+        const double att = t.att;
         if (hints.skipLights) {
-            response.albedo = finish.diffuse * att * rgb;
+            response.albedo = t.albedo;
             response.pigment = C;
             response.att = att;
         } else {

@@ -80,6 +80,15 @@ struct ShadowHints {
     bool skipLights = false;
 };
 
+// One texture layer's terms at a point before its lights (ComputeLightedTexture): the pigment,
+// the layer's own light (ambient and emission), the albedo its lights are multiplied by
+// (diffuse, for brilliance 1), its reflectivity and what scales its reflection ray's weight.
+struct LayerTerms {
+    Colour pigment;
+    Rgb local = Rgb::Zero(), albedo = Rgb::Zero(), reflec = Rgb::Zero();
+    double att = 1.0, reflectionScale = 0.0;
+};
+
 // The cosines of a spotlight's radius and falloff angles.
 struct SpotCosines {
     double radius = 0, falloff = 0;
@@ -103,6 +112,10 @@ public:
     // (`hints` without skipLights decides shadows as respond would have).
     Rgb lights(const Hit& hit, const Ray& ray, const InteriorStack& interiors, const ShadowHints& hints,
                const SurfaceResponse& response, RayCounters& counters, std::vector<Hit>& scratch) const;
+    // One layer's terms at `point` for a ray meeting it at `cosIncidence` (fresnelIor: the
+    // relative ior fresnel reflection uses); respond is made of these.
+    LayerTerms layerTerms(const Pigment& pigment, const Finish& finish, const Vec3& point, double cosIncidence,
+                          double fresnelIor) const;
     // local + sum of coefficient * colour^(1/exponent) over the secondary rays' colours.
     static Rgb combine(const SurfaceResponse& response, const Rgb* colours);
     // One secondary ray's term: coefficient * colour^(1/exponent).

@@ -546,31 +546,61 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
     return true;
 }
 
-void PencilTracer::lightFromModel(ConstRaySet rays, const exact::ShadowHints& hints, PencilContext& ctx) const {
-    // One model for the set (at most a camera pencil's 8x8 rays), about the hit nearest the
-    // centroid, for the rays hit exactly on the same flat primitive facing the same way as the
-    // first; they take their light from it and everything else (pigment, ambient, the rays they
-    // send on) from their own exact hits. Sorting rays into smaller blocks cost more than it
-    // won. (Flat surfaces take no paraxial predictions, so their hits are all exact.)
+bool PencilTracer::flatPatch(ConstRaySet rays, const Primitive*& prim, Vec3& normal, PencilContext& ctx) const {
+    // Flat surfaces take no paraxial predictions, so their hits are all exact (state 1). On a
+    // plane or disc the facing normal is the primitive's one normal, turned toward each ray:
+    // the rays on the side of the first share it bit for bit with facingNormal.
     PencilFrame& f = ctx.frame();
     const std::size_t n = rays.size();
     std::size_t ref = 0;
     while (ref < n && f.state[ref] != 1) ++ref;
-    if (ref == n) return;
-    const Primitive* prim = f.hits[ref].primitive;
-    if (!lightable(*prim) || !(prim->kind == PrimitiveKind::Plane || prim->kind == PrimitiveKind::Disc)) return;
+    if (ref == n) return false;
+    prim = f.hits[ref].primitive;
+    if (!lightable(*prim) || !(prim->kind == PrimitiveKind::Plane || prim->kind == PrimitiveKind::Disc)) return false;
+    Vec3 raw = prim->normalAt(f.hits[ref]);
+    if (prim->inverted) raw = -raw;
+    const bool flip = raw.dot(rays[ref].ray.direction) > 0.0;
+    normal = flip ? Vec3(-raw) : raw;
     std::vector<std::size_t>& members = f.lightOrder;
     members.clear();
-    Vec3 normal = Vec3::Zero(), centroid = Vec3::Zero();
-    for (std::size_t i = ref; i < n; ++i) {
-        if (f.state[i] != 1 || f.hits[i].primitive != prim) continue;
-        const Vec3 facing = exact::facingNormal(f.hits[i], rays[i].ray);
-        if (members.empty()) normal = facing;
-        else if (facing != normal) continue;
-        members.push_back(i);
-        centroid += f.hits[i].point;
+    for (std::size_t i = ref; i < n; ++i)
+        if (f.state[i] == 1 && f.hits[i].primitive == prim && (raw.dot(rays[i].ray.direction) > 0.0) == flip)
+            members.push_back(i);
+    return members.size() >= 4; // a model costs about as much as a few rays' lights
+}
+
+bool PencilTracer::reflectionsMiss(const Primitive& prim, const Primitive& surface, ConstRaySet rays,
+                                   const Vec3& normal, int level, PencilContext& ctx) const {
+    // Only the reflection is sent (an opaque pigment lets nothing through to refract), from
+    // the hit along the mirror direction as ExactTracer::reflection computes it; past
+    // max_trace_level every one is cut off. Otherwise the set of them must provably meet
+    // nothing, as trace() proves a set that misses (the plane they leave cannot be met again).
+    // Fresnel reflection depends on the interior's ior: left to respond.
+    const Finish& finish = prim.texture->finish;
+    if (prim.texture->pigment.hasTransparency() || finish.fresnel) return false;
+    if ((finish.reflectionMax == 0.0).all() && (finish.reflectionMin == 0.0).all()) return true;
+    if (level >= scene_.settings.maxTraceLevel) return true;
+    PencilFrame& f = ctx.frame();
+    f.mirrored.clear();
+    for (std::size_t i : f.lightOrder) {
+        const Ray& r = rays[i].ray;
+        const Vec3 d = (r.direction - 2.0 * r.direction.dot(normal) * normal).normalized();
+        f.mirrored.push_back(PencilRay{Ray{f.hits[i].point, d}, rays[i].weight, 0, rays[i].px, rays[i].py, rays[i].path});
     }
-    if (members.size() < 4) return; // a model costs about as much as a few rays' lights
+    RayCone cone;
+    return coneOfRays(f.mirrored, rayOf, cone) &&
+           outOfReach(cone, cone.length - cone.setBack, nullptr, &surface, f.mirrored, ctx);
+}
+
+void PencilTracer::lightFromModel(const Vec3& normal, const exact::ShadowHints& hints, PencilContext& ctx) const {
+    // One model for the patch (at most a camera pencil's 8x8 rays), about the hit nearest the
+    // centroid; its rays take their light from it and everything else (pigment, ambient, the
+    // rays they send on) from their own exact hits. Sorting rays into smaller blocks cost more
+    // than it won.
+    PencilFrame& f = ctx.frame();
+    const std::vector<std::size_t>& members = f.lightOrder;
+    Vec3 centroid = Vec3::Zero();
+    for (std::size_t i : members) centroid += f.hits[i].point;
     centroid /= static_cast<double>(members.size());
     std::size_t sample = members[0];
     double nearest = INFINITY;
@@ -589,6 +619,47 @@ void PencilTracer::lightFromModel(ConstRaySet rays, const exact::ShadowHints& hi
     for (std::size_t i : members) {
         f.litEnergy[i] = model.at(f.hits[i].point, f.litBound[i]);
         f.lit[i] = 1;
+    }
+}
+
+void PencilTracer::colourFromModel(const Primitive& prim, RaySet rays, const Vec3& normal, int level,
+                                   const InteriorStack& interiors, Rgb* colour, Rgb* error, PencilContext& ctx) const {
+    // What respond, the lights and the reflection's trace would give, term for term in the
+    // same order (one opaque layer, no fresnel, no fog): local + albedo * E + reflec * background,
+    // the reflection cut off as trace() cuts it; the only approximation is E's.
+    PencilFrame& f = ctx.frame();
+    const Texture& texture = *prim.texture; // one layer, no interior texture (lightable)
+    const Finish& finish = texture.finish;
+    const std::vector<std::size_t>& members = f.lightOrder;
+    const bool sent = !f.mirrored.empty() && f.mirrored.size() == members.size();
+    const Settings& st = scene_.settings;
+    for (std::size_t k = 0; k < members.size(); ++k) {
+        const std::size_t i = members[k];
+        if (!f.lit[i]) continue;
+        const PencilRay& r = rays[i];
+        const exact::LayerTerms t =
+            tracer_.layerTerms(texture.pigment, finish, f.hits[i].point, -r.ray.direction.dot(normal), 1.0);
+        const Rgb local = t.local + t.albedo * f.litEnergy[i];
+        const Rgb bound = t.albedo.abs() * f.litBound[i];
+        const Rgb pathBound = r.path.abs() * bound;
+        if (!((budget_.surelyWithin(pathBound.maxCoeff()) && local.isFinite().all()) ||
+              budget_.within(r.path * local, pathBound)))
+            continue; // over the tolerance: shaded the usual way
+        Rgb c = local;
+        if ((t.reflec != 0.0).any()) {
+            ++ctx.rays.reflection;
+            const double w = r.weight * t.reflectionScale; // the top layer: nothing above it filters
+            if (level < st.maxTraceLevel && w >= st.adcBailout) {
+                if (!sent) continue; // cannot happen: reflectionsMiss built them below the cut
+                c += exact::ExactTracer::term(t.reflec, finish.reflectionExponent, tracer_.miss(f.mirrored[k].ray, interiors));
+                ++ctx.stats.backgroundRays;
+            }
+        }
+        colour[r.slot] = c;
+        error[r.slot] = bound;
+        f.state[i] = 3;
+        ++ctx.stats.modelLitRays;
+        ++ctx.stats.modelColouredRays;
     }
 }
 
@@ -730,13 +801,23 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
     // linear model with a bounded remainder (LinearLighting) instead of evaluating each light.
     // It pays from three lights on (callgrind, 640x480: 6 lights on a matte floor -14 %
     // instructions; 2 lights, one a spotlight, on a reflecting floor +1 %).
+    // Where, besides, the patch sends no ray on, or its reflections provably meet nothing, its
+    // rays' whole colour follows from the model, the pigment and the background, with no ray
+    // sent on: the model pays from one light on there.
     f.lit.assign(n, 0);
     const std::size_t evaluated =
         scene_.lights.size() - static_cast<std::size_t>(__builtin_popcountll(hints.culledLights));
-    if (paraxial_ && allClear && !fogged && budget_.tolerance() > 0.0 && evaluated >= kModelMinLights) {
-        f.litEnergy.resize(n);
-        f.litBound.resize(n);
-        lightFromModel(rays, hints, ctx);
+    const Primitive* flat = nullptr;
+    Vec3 flatNormal;
+    if (paraxial_ && allClear && !fogged && budget_.tolerance() > 0.0 && flatPatch(rays, flat, flatNormal, ctx)) {
+        f.mirrored.clear();
+        const bool direct = reflectionsMiss(*flat, surface, rays, flatNormal, levelHere, ctx);
+        if (direct || evaluated >= kModelMinLights) {
+            f.litEnergy.resize(n);
+            f.litBound.resize(n);
+            lightFromModel(flatNormal, hints, ctx);
+            if (direct) colourFromModel(*flat, rays, flatNormal, levelHere, interiors, colour, error, ctx);
+        }
     }
     exact::ShadowHints modelHints = hints;
     modelHints.skipLights = true;

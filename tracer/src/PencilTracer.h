@@ -80,6 +80,7 @@ struct PencilFrame {
     std::vector<std::size_t> members;
     std::vector<Pending> pending;
     std::vector<char> lit;                 // light from a LinearLighting model (litEnergy, litBound)
+    std::vector<PencilRay> mirrored;       // a flat patch's reflected rays, by member (lightOrder)
     std::vector<Rgb> litEnergy, litBound;
     std::vector<std::size_t> lightOrder;
     std::vector<Group> groups;
@@ -146,8 +147,19 @@ private:
     // (having written nothing) when it cannot.
     // Shades rays whose hits on `surface` are in the frame's hits/state (exact or from the
     // matrices), their secondary rays traced as sets.
-    // Marks the rays (of the frame's hits) that take their light from a LinearLighting model.
-    void lightFromModel(ConstRaySet rays, const exact::ShadowHints& hints, PencilContext& ctx) const;
+    // The rays (of the frame's hits) met exactly on one flat primitive from one side, into the
+    // frame's lightOrder; false where they are too few for a model. `normal`: their facing normal.
+    bool flatPatch(ConstRaySet rays, const Primitive*& prim, Vec3& normal, PencilContext& ctx) const;
+    // Whether the reflected rays of the flat patch's members provably meet nothing (into the
+    // frame's `mirrored`), or are all cut off at this level, or none are sent.
+    bool reflectionsMiss(const Primitive& prim, const Primitive& surface, ConstRaySet rays, const Vec3& normal,
+                         int level, PencilContext& ctx) const;
+    // Marks the patch's rays that take their light from a LinearLighting model.
+    void lightFromModel(const Vec3& normal, const exact::ShadowHints& hints, PencilContext& ctx) const;
+    // Colours the patch's model-lit rays whose bound is within the tolerance from the model,
+    // their pigment and the background their reflections meet (state 3), sending no ray on.
+    void colourFromModel(const Primitive& prim, RaySet rays, const Vec3& normal, int level,
+                         const InteriorStack& interiors, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     void shadeHits(const Primitive& surface, RaySet rays, int level, const InteriorStack& interiors,
                    bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const;
     bool shadeOn(const Primitive& surface, const RayCone& cone, RaySet rays, int level,

@@ -100,6 +100,7 @@ void PencilStats::add(const PencilStats& o) {
     paraxialHits += o.paraxialHits;
     paraxialFallbacks += o.paraxialFallbacks;
     modelLitRays += o.modelLitRays;
+    modelColouredRays += o.modelColouredRays;
     backgroundRays += o.backgroundRays;
     shadowVolumesClear += o.shadowVolumesClear;
     shadowVolumesBlocked += o.shadowVolumesBlocked;
@@ -155,8 +156,10 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         for (int k = 0; k < 3; ++k) {
             if (std::isfinite(colour[k]) && std::isfinite(error[k])) {
                 fb.rgb[at + k] = static_cast<float>(colour[k]);
-                // Rounded up so that the stored float still bounds the error.
-                fb.error[at + k] = error[k] > 0 ? std::nextafter(static_cast<float>(error[k]), INFINITY) : 0.0f;
+                // Rounded up so that the stored float still bounds the error (one step up only
+                // where rounding to nearest went below it).
+                const float e = static_cast<float>(error[k]);
+                fb.error[at + k] = error[k] > 0 ? (e < error[k] ? std::nextafter(e, INFINITY) : e) : 0.0f;
             } else {
                 fb.rgb[at + k] = 0.0f;
                 ++nonFinite;

@@ -32,6 +32,8 @@ struct PencilStats {
                                         // sub-pencil's one shading
     std::uint64_t paraxialFallbacks = 0;// predicted, but the shared bound was over the tolerance: exact on the surface
     std::uint64_t modelLitRays = 0;     // rays lit from a first-order lighting model with a bounded remainder
+    std::uint64_t modelColouredRays = 0;// of those, rays of flat patches whose reflections provably meet nothing:
+                                        // coloured without sending a ray on
     std::uint64_t backgroundRays = 0;   // rays of sets that provably meet nothing
     std::uint64_t shadowVolumesClear = 0, shadowVolumesBlocked = 0;
     std::uint64_t lightsCulled = 0;     // (set, light) pairs outside a spotlight's cone: not evaluated
