@@ -8,6 +8,7 @@
 #include "SceneGeometry.h"
 #include "ShadingBound.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 
@@ -15,8 +16,17 @@ namespace pencil::exact {
 
 // The interiors a ray is inside, innermost last (POV-Ray's ray interior list).
 struct InteriorStack {
-    std::array<const Interior*, 16> items{};
+    std::array<const Interior*, 16> items; // [0, size) in use; the rest is never read
     int size = 0;
+    // Stacks are copied into every secondary ray: copies move the entries in use only (all 16
+    // slots, and zeroing them, were most of the cost of a response).
+    InteriorStack() = default;
+    InteriorStack(const InteriorStack& o) : size(o.size) { std::copy_n(o.items.begin(), o.size, items.begin()); }
+    InteriorStack& operator=(const InteriorStack& o) {
+        size = o.size;
+        std::copy_n(o.items.begin(), o.size, items.begin());
+        return *this;
+    }
     bool empty() const { return size == 0; }
     const Interior* back() const { return items[size - 1]; }
     bool contains(const Interior* i) const {

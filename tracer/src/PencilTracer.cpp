@@ -690,6 +690,12 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
     std::vector<const Primitive*>& occluders = f.occluders;
     occluders.clear();
     bool occludersComplete = true, allClear = true;
+    // The facing normals of the exact hits, worked out once for the shadow volumes and the
+    // shading (facingNormal was called once per light per test and again by respond).
+    std::vector<Vec3>& normals = f.normals;
+    normals.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+        if (state[i] == 1) normals[i] = exact::facingNormal(hits[i], rays[i].ray);
     if (shaded) {
         centre /= shaded;
         double radius = 0.0;
@@ -716,7 +722,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
             // direction to the light).
             auto cosine = [&](std::size_t i, double& spread) {
                 Vec3 toLight = light.parallel ? lightAxis : Vec3((light.position - hits[i].point).normalized());
-                Vec3 normal = state[i] == 2 ? predicted[i].normal : exact::facingNormal(hits[i], rays[i].ray);
+                const Vec3& normal = state[i] == 2 ? predicted[i].normal : normals[i];
                 spread = state[i] == 2 ? predicted[i].normalError +
                                              2.0 * predicted[i].pointError / (light.position - hits[i].point).norm()
                                        : 0.0;
@@ -834,11 +840,12 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                 error[r.slot] = Rgb::Zero();
                 continue;
             }
+            normals[i] = exact::facingNormal(hits[i], r.ray);
         }
-        exact::SurfaceResponse resp;
+        exact::SurfaceResponse resp = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors,
+                                                      f.lit[i] ? modelHints : hints, ctx.rays, ctx.scratch, &normals[i]);
         Rgb localError = Rgb::Zero();
         if (f.lit[i]) {
-            resp = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, modelHints, ctx.rays, ctx.scratch);
             const Rgb local = resp.local + resp.albedo * f.litEnergy[i];
             const Rgb bound = resp.albedo.abs() * f.litBound[i];
             const Rgb pathBound = r.path.abs() * bound;
@@ -850,8 +857,6 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
             } else { // over the tolerance: the lights evaluated after all
                 resp.local += tracer_.lights(hits[i], r.ray, interiors, hints, resp, ctx.rays, ctx.scratch);
             }
-        } else {
-            resp = tracer_.respond(hits[i], r.ray, r.weight, levelHere, interiors, hints, ctx.rays, ctx.scratch);
         }
         if (resp.count == 0) {
             colour[r.slot] = tracer_.fogged(r.ray, interiors, hits[i].depth, resp.local);

@@ -69,6 +69,7 @@ struct PencilFrame {
     std::vector<exact::Hit> listHits;          // their hits, by ray
     std::vector<const Primitive*> listTops;    // the object each ray hit (null: none)
     std::vector<exact::Hit> hits;
+    std::vector<Vec3> normals; // facing normals of the exact hits
     std::vector<ParaxialPrediction> predicted;
     std::vector<char> state;
     std::vector<double> precision;
