@@ -439,7 +439,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
                            const InteriorStack& interiors, bool continued, const Primitive* from, bool camera,
                            Rgb* colour, Rgb* error, PencilContext& ctx) const {
     const std::size_t n = rays.size();
-    const std::vector<const Primitive*> only{&surface};
+    const Primitive* const only[] = {&surface}; // its one surface, searched without a list of its own
     if (from == &surface && departs(surface, rays)) return false;
 
     // A sphere: every ray must meet it (POV-Ray's half-chord test with margin) before any hit
@@ -672,7 +672,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
     std::vector<Hit>& hits = f.hits;
     std::vector<ParaxialPrediction>& predicted = f.predicted;
     std::vector<char>& state = f.state;
-    const std::vector<const Primitive*> only{&surface};
+    const Primitive* const only[] = {&surface}; // its one surface, searched without a list of its own
     auto exactHit = [&](std::size_t i) {
         ++ctx.stats.surfaceHits;
         state[i] = geometry_.nearestAmong(only, rays[i].ray, exact::kBoundHuge, false, hits[i], ctx.scratch, ctx.rays) ? 1 : 0;

@@ -327,7 +327,7 @@ bool SceneGeometry::occluded(const Ray& ray, double maxDepth, const std::vector<
     return traverse(ray, maxDepth, [&](const Primitive& p) { return blocks(p, ray, maxDepth, scratch, counters); });
 }
 
-bool SceneGeometry::nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth,
+bool SceneGeometry::nearestAmong(std::span<const Primitive* const> objects, const Ray& ray, double maxDepth,
                                  bool shadowRay, Hit& best, std::vector<Hit>& scratch, RayCounters& counters) const {
     ++counters.listSearches;
     double closest = maxDepth;

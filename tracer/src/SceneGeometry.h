@@ -5,6 +5,7 @@
 
 #include <deque>
 #include <memory>
+#include <span>
 
 namespace pencil::exact {
 
@@ -24,7 +25,7 @@ public:
                  RayCounters& counters) const;
 
     // The same search over a list that holds every object the ray can meet.
-    bool nearestAmong(const std::vector<const Primitive*>& objects, const Ray& ray, double maxDepth, bool shadowRay,
+    bool nearestAmong(std::span<const Primitive* const> objects, const Ray& ray, double maxDepth, bool shadowRay,
                       Hit& best, std::vector<Hit>& scratch, RayCounters& counters) const;
 
     // Whether a shadow ray meets any object (no_shadow ones skipped) with kSmallTolerance < depth
