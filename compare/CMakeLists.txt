@@ -10,4 +10,4 @@ add_library(pencil_compare
   src/Reference.cpp
 )
 target_include_directories(pencil_compare PUBLIC include PRIVATE src)
-target_link_libraries(pencil_compare PRIVATE PNG::PNG ZLIB::ZLIB OpenEXR::OpenEXR Imath::Imath TBB::tbb)
+target_link_libraries(pencil_compare PRIVATE PNG::PNG PkgConfig::ISAL OpenEXR::OpenEXR Imath::Imath TBB::tbb)

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
-  libopenmesh-dev libopenexr-dev libimath-dev libpng-dev
+  libopenmesh-dev libopenexr-dev libimath-dev libpng-dev libisal-dev
   libtbb-dev catch2
   clang libclang-rt-14-dev
   povray povray-includes povray-examples

@@ -16,10 +16,6 @@ float srgbDecode(float v) {
     return std::pow((v + 0.055f) / 1.055f, 2.4f);
 }
 
-unsigned quantise(float v, unsigned maxValue) {
-    float c = std::clamp(v, 0.0f, 1.0f);
-    return static_cast<unsigned>(std::floor(c * static_cast<float>(maxValue) + 0.5f));
-}
 
 SrgbQuantiser::SrgbQuantiser(unsigned maxValue) : maxValue_(maxValue), least_(maxValue + 1, 0.0f) {
     auto level = [&](float v) { return quantise(srgbEncode(v), maxValue); };

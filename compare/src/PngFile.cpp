@@ -6,12 +6,13 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <vector>
 
+#include <isa-l/igzip_lib.h>
 #include <png.h>
-#include <zlib.h>
 #include <tbb/parallel_for.h>
 
 namespace pencil {
@@ -172,57 +173,51 @@ bool writeStages(PngSession& s, PngWrite& w) {
     return true;
 }
 
-// The PNG image data of `rows` rows of `rowBytes` bytes: each row with the Up filter, as one
-// zlib stream compressed in parallel. libpng deflates on one thread, and that was most of the
-// writing time (1280x960, 16 bits: 0.09 of 0.72 s); the rows are cut into bands compressed
-// independently at level 1 and joined the way pigz joins them (every band but the last ends
-// on a sync flush, so the raw deflate streams concatenate; the Adler-32 sums combine). Level 1
-// with the Up filter had already cut the time to a third of zlib's default (level 6, the filter
-// chosen per row) for files 8-12 % larger. The bands depend on the height only, so the file is
-// the same for any thread count.
+// The PNG image data of `rows` rows of `rowBytes` bytes: each row with the Up filter (filtered
+// in parallel), as one zlib stream from ISA-L's deflate at level 1. zlib's level 1 was most of
+// the writing time even on two threads in bands (1280x960, 16 bits: 120 ms of deflate on one
+// thread against ISA-L's 15 ms, files within 1 % of each other's size); ISA-L writes the zlib
+// header and Adler-32 itself. Level 1 with the Up filter had already cut zlib's time to a third
+// of its default (level 6, the filter chosen per row) for files 8-12 % larger.
 std::vector<unsigned char> compressRows(const unsigned char* data, std::size_t rows, std::size_t rowBytes) {
-    const std::size_t bands = std::clamp<std::size_t>(rows / 32, 1, 64);
-    struct Band {
-        std::vector<unsigned char> out;
-        uLong adler = 1, length = 0;
-        bool ok = false;
-    };
-    std::vector<Band> band(bands);
-    tbb::parallel_for(std::size_t(0), bands, [&](std::size_t b) {
-        const std::size_t y0 = rows * b / bands, y1 = rows * (b + 1) / bands;
-        std::vector<unsigned char> filtered((y1 - y0) * (rowBytes + 1));
-        for (std::size_t y = y0; y < y1; ++y) {
-            unsigned char* f = filtered.data() + (y - y0) * (rowBytes + 1);
+    std::vector<unsigned char> filtered(rows * (rowBytes + 1));
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t y = r.begin(); y < r.end(); ++y) {
+            unsigned char* f = filtered.data() + y * (rowBytes + 1);
             const unsigned char* row = data + y * rowBytes;
             f[0] = 2; // Up: each byte less the byte above (zero above the first row)
             if (y == 0) std::memcpy(f + 1, row, rowBytes);
             else
                 for (std::size_t i = 0; i < rowBytes; ++i) f[1 + i] = static_cast<unsigned char>(row[i] - row[i - rowBytes]);
         }
-        Band& out = band[b];
-        out.length = static_cast<uLong>(filtered.size());
-        out.adler = adler32(1, filtered.data(), static_cast<uInt>(filtered.size()));
-        z_stream z{};
-        if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK) return;
-        out.out.resize(deflateBound(&z, filtered.size()) + 16);
-        z.next_in = filtered.data();
-        z.avail_in = static_cast<uInt>(filtered.size());
-        z.next_out = out.out.data();
-        z.avail_out = static_cast<uInt>(out.out.size());
-        const int r = deflate(&z, b + 1 == bands ? Z_FINISH : Z_SYNC_FLUSH);
-        out.ok = (b + 1 == bands ? r == Z_STREAM_END : r == Z_OK) && z.avail_in == 0;
-        out.out.resize(out.out.size() - z.avail_out);
-        deflateEnd(&z);
     });
-    std::vector<unsigned char> stream{0x78, 0x01}; // zlib header: deflate, 32K window, fastest
-    uLong adler = 1;
-    for (const Band& b : band) {
-        if (!b.ok) throw ImageError("cannot compress the PNG image data (out of memory?)");
-        stream.insert(stream.end(), b.out.begin(), b.out.end());
-        adler = adler32_combine(adler, b.adler, static_cast<z_off_t>(b.length));
+    isal_zstream z;
+    isal_deflate_init(&z);
+    std::vector<unsigned char> levelBuffer(ISAL_DEF_LVL1_DEFAULT);
+    z.level = 1;
+    z.level_buf = levelBuffer.data();
+    z.level_buf_size = static_cast<std::uint32_t>(levelBuffer.size());
+    z.gzip_flag = IGZIP_ZLIB;
+    z.end_of_stream = 1;
+    z.flush = NO_FLUSH;
+    if (filtered.size() > UINT32_MAX / 2) throw ImageError("the image is too large for one PNG image data stream");
+    z.next_in = filtered.data();
+    z.avail_in = static_cast<std::uint32_t>(filtered.size());
+    // Stored blocks bound the output: the input plus a few bytes per 64 KiB, and the wrapper.
+    std::vector<unsigned char> out(filtered.size() + filtered.size() / 16 + 1024);
+    z.next_out = out.data();
+    z.avail_out = static_cast<std::uint32_t>(out.size());
+    for (int call = 0; z.internal_state.state != ZSTATE_END; ++call) {
+        if (call == 64 || isal_deflate(&z) != COMP_OK) throw ImageError("cannot compress the PNG image data");
+        if (z.avail_out == 0) { // more room (not needed within the bound above)
+            const std::size_t used = out.size();
+            out.resize(used * 2);
+            z.next_out = out.data() + used;
+            z.avail_out = static_cast<std::uint32_t>(out.size() - used);
+        }
     }
-    for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<unsigned char>(adler >> shift));
-    return stream;
+    out.resize(z.total_out);
+    return out;
 }
 
 } // namespace

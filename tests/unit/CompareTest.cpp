@@ -255,10 +255,9 @@ TEST_CASE("PNG round trips reproduce every code value", "[compare][io]") {
     }
 }
 
-TEST_CASE("PNG image data compressed in bands: a tall image round trips, the same file for any thread count",
-          "[compare][io]") {
+TEST_CASE("PNG image data of a tall image round trips, the same file for any thread count", "[compare][io]") {
     TempDir dir;
-    // 1000 rows: many bands of rows deflated apart and joined into one zlib stream.
+    // 1000 rows, filtered in parallel and deflated as one zlib stream (several deflate blocks).
     LinearImage im = solid(37, 1000, 0.0f);
     for (std::size_t i = 0; i < im.rgb.size(); ++i) im.rgb[i] = float((i * 7919u) % 65536u) / 65535.0f;
     for (int bits : {8, 16}) {
