@@ -172,7 +172,9 @@ bool thickCylinder(const Vec3& P, const Vec3& D, double h1, double h2, double r1
 // Torus::Intersect and All_Intersections: the quartic of the ray in object space, its origin
 // first moved to the bounding sphere (radius R + 2r) for precision; roots to 1e-4 (the root at
 // the origin dropped), depths beyond 1e-4.
-void intersectTorus(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
+// Not inlined (nor intersectPoly): their solvers' arrays gave Primitive::intersect a 6.8 KB
+// stack frame, probed on every call of every kind (csg_lenses, exact mode: 10 % of the time).
+[[gnu::noinline]] void intersectTorus(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
     constexpr double kTorusTolerance = 1e-4;
     Vec3 P = objectPoint(p.transform, ray.origin);
     Vec3 D = objectVector(p.transform, ray.direction);
@@ -248,7 +250,7 @@ Vec3 polyGradient(const Primitive& p, const Vec3& q) {
 // Poly::intersect: the polynomial along the ray (object space, unit direction) as one in t,
 // term by term; its leading zero coefficients dropped (nothing below degree 2 is solved);
 // roots to 1e-4 (the one at the origin dropped), depths beyond 1e-4, repeated roots once.
-void intersectPoly(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
+[[gnu::noinline]] void intersectPoly(const Primitive& p, const Ray& ray, std::vector<Hit>& out) {
     constexpr double kPolyTolerance = 1e-4;
     const int order = p.polyOrder;
     Vec3 P = objectPoint(p.transform, ray.origin);
