@@ -19,10 +19,14 @@ bool RayCone::mayMeetBall(const Vec3& c, double r) const {
     r += kMargin * (r + v.cwiseAbs().sum());
     double z = v.dot(axis);
     if (z + r < start || z - r > length) return false;
-    double perp = (v - z * axis).norm();
     // Signed distance to the lateral surface, a lower bound of the true distance where the
-    // nearest point is the apex.
-    return perp * cosHalfAngle - z * sinHalfAngle <= r;
+    // nearest point is the apex: perp cos - z sin <= r, compared squared (both sides are then
+    // non-negative; no square root per node of the hierarchy).
+    if (!(cosHalfAngle > 0.0)) return true; // wider than a half space: no cheap test (never built)
+    const double reach = r + z * sinHalfAngle;
+    if (reach < 0.0) return false;
+    const double perp2 = (v - z * axis).squaredNorm();
+    return perp2 * (cosHalfAngle * cosHalfAngle) <= reach * reach;
 }
 
 bool RayCone::mayMeetUnbounded(const Primitive& p) const {
