@@ -18,11 +18,12 @@ Rgb transmitted(const Colour& c) {
     return Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
 }
 
-// x^e by repeated squaring where e is a whole number up to 256 (spot tightness, phong size,
+// x^e by repeated squaring where e is a whole number up to 1024 (spot tightness, phong size,
 // brilliance, specular 1/roughness as scenes write them: glibc's pow was 8 % of the time on
-// glass_metal), else std::pow. The product stays within a few ulps of pow's result.
+// glass_metal), else std::pow. Each squaring doubles the relative rounding error, so the
+// product is within about e ulps of x^e: below 1.2e-13 relative, far under any output step.
 double power(double x, double e) {
-    if (!(e >= 0.0 && e <= 256.0 && e == std::floor(e))) return std::pow(x, e);
+    if (!(e >= 0.0 && e <= 1024.0 && e == std::floor(e))) return std::pow(x, e);
     double result = 1.0, square = x;
     for (unsigned n = static_cast<unsigned>(e); n; n >>= 1) {
         if (n & 1u) result *= square;
