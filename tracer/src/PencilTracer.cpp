@@ -647,10 +647,11 @@ void PencilTracer::colourFromModel(const Primitive& prim, RaySet rays, const Vec
             continue; // over the tolerance: shaded the usual way
         Rgb c = local;
         if ((t.reflec != 0.0).any()) {
-            ++ctx.rays.reflection;
             const double w = r.weight * t.reflectionScale; // the top layer: nothing above it filters
-            if (level < st.maxTraceLevel && w >= st.adcBailout) {
-                if (!sent) continue; // cannot happen: reflectionsMiss built them below the cut
+            const bool traced = level < st.maxTraceLevel && w >= st.adcBailout;
+            if (traced && !sent) continue; // cannot happen: reflectionsMiss built them below the cut
+            ++ctx.rays.reflection; // sent, as respond counts it, even where trace() cuts it off
+            if (traced) {
                 c += exact::ExactTracer::term(t.reflec, finish.reflectionExponent, tracer_.miss(f.mirrored[k].ray, interiors));
                 ++ctx.stats.backgroundRays;
             }
