@@ -39,6 +39,23 @@ void push(const Primitive& p, std::vector<Hit>& out, double depth, const Vec3& p
     if (p.clips.empty() || insideClips(p, point)) out.push_back(Hit{depth, point, &p, part});
 }
 
+// What Primitive::intersect does for a sphere without clipping or bounding (its test counted),
+// and what Primitive::inside answers for one without clipping: inline for the children of an
+// intersection or merge, the lenses of CSG scenes.
+inline void intersectSphere(const Primitive& p, const Ray& ray, std::vector<Hit>& out, std::uint64_t& tests) {
+    ++tests;
+    double t1, t2;
+    if (!sphereRoots(ray.origin, ray.direction, p.centre, p.radius * p.radius, t1, t2)) return;
+    if (t1 > kDepthTolerance && t1 < kMaxDistance) out.push_back(Hit{t1, ray.origin + t1 * ray.direction, &p, 0});
+    if (t2 > kDepthTolerance && t2 < kMaxDistance) out.push_back(Hit{t2, ray.origin + t2 * ray.direction, &p, 0});
+}
+
+inline bool insideOf(const Primitive& p, const Vec3& point) {
+    if (p.kind != PrimitiveKind::Sphere || !p.clips.empty()) return p.inside(point);
+    const bool in = (point - p.centre).squaredNorm() < p.radius * p.radius;
+    return p.inverted ? !in : in;
+}
+
 enum BoxSide { kX0 = 1, kX1, kY0, kY1, kZ0, kZ1 };
 enum ConePart { kSide = 1, kBase, kCap };
 
@@ -397,13 +414,17 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
         // of them (merge: inner surfaces vanish).
         for (const Primitive* c : children) {
             std::size_t begin = out.size();
-            c->intersect(ray, out, tests);
+            if (c->kind == PrimitiveKind::Sphere && c->unrestricted()) {
+                intersectSphere(*c, ray, out, tests); // inline: a call per child was a fifth of the CSG time
+            } else {
+                c->intersect(ray, out, tests);
+            }
             std::size_t w = begin;
             for (std::size_t i = begin; i < out.size(); ++i) {
                 bool keep = true;
                 for (const Primitive* other : children) {
                     if (other == c) continue;
-                    bool in = other->inside(out[i].point);
+                    bool in = insideOf(*other, out[i].point);
                     if (kind == PrimitiveKind::Intersection ? !in : in) {
                         keep = false;
                         break;
