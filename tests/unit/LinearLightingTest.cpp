@@ -164,7 +164,9 @@ namespace {
 struct FloorRenders {
     Framebuffer pencil, exact;
     RenderStats pencilStats, exactStats;
-    explicit FloorRenders(const std::string& extra, int maxTrace = 5) {
+    static constexpr const char* kPlane = R"(plane { y, 0 pigment { checker color rgb 0.85 color rgb 0.15 scale 0.75 }
+                    finish { ambient 0.08 diffuse 0.75 reflection 0.3 } })";
+    explicit FloorRenders(const std::string& extra, int maxTrace = 5, const std::string& floor = kPlane) {
         const Scene scene = test::parseText("global_settings { assumed_gamma 1 max_trace_level " + std::to_string(maxTrace) +
                                             " }\n" + R"(
             camera { location <0, 3, -4> look_at <0, 0, 0.5> angle 50 }
@@ -172,9 +174,7 @@ struct FloorRenders {
             light_source { <5, 7, -3> color rgb <1, 0.95, 0.85> * 0.6
                            spotlight point_at <0, 0.8, 0> radius 18 falloff 30 tightness 5 }
             background { color rgb <0.55, 0.7, 0.9> }
-            plane { y, 0 pigment { checker color rgb 0.85 color rgb 0.15 scale 0.75 }
-                    finish { ambient 0.08 diffuse 0.75 reflection 0.3 } }
-            )" + extra)
+            )" + floor + "\n" + extra)
                                 .scene;
         RenderOptions o;
         o.width = 160; // pencils of 8x8 pixels: at this size most of the floor's are within the
@@ -220,6 +220,12 @@ TEST_CASE("flat patches whose reflections meet nothing take their colour from th
         CHECK(ball.pencilStats.pencil.modelColouredRays > 0);
         CHECK(ball.pencilStats.pencil.modelColouredRays < open.pencilStats.pencil.modelColouredRays);
         CHECK(ball.worstOverBound() <= 1.0);
+    }
+    SECTION("a fresnel floor: its reflectivity by the interior's ior, as respond takes it") {
+        FloorRenders fresnel("", 5, R"(plane { y, 0 pigment { checker color rgb 0.85 color rgb 0.15 scale 0.75 }
+            finish { ambient 0.08 diffuse 0.75 reflection { 0.05, 0.6 fresnel } } interior { ior 1.6 } })");
+        CHECK(fresnel.pencilStats.pencil.modelColouredRays > pixels / 2);
+        CHECK(fresnel.worstOverBound() <= 1.0);
     }
     SECTION("past max_trace_level the reflections are cut off, as exact tracing cuts them") {
         FloorRenders r("", 1);

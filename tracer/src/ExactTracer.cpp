@@ -105,6 +105,16 @@ const Texture& textureSeen(const Hit& hit, const Ray& ray) {
 
 } // namespace
 
+double fresnelIor(const Primitive& prim, const InteriorStack& interiors) {
+    double ior = 1.0;
+    if (const Interior* in = prim.interior) {
+        if (interiors.empty()) ior = in->ior;
+        else if (interiors.contains(in)) ior = interiors.size == 1 ? 1.0 / in->ior : interiors.back()->ior / in->ior;
+        else ior = in->ior / interiors.back()->ior;
+    }
+    return ior;
+}
+
 Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rgb& rgb) {
     Rgb reflec = Rgb::Zero();
     if (finish.fresnel) {
@@ -203,15 +213,6 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
 
     const double cosIncidence = -ray.direction.dot(normal);
     // Relative ior for fresnel reflection: inverted with respect to refraction (ComputeRelativeIOR).
-    auto fresnelIor = [&] {
-        double ior = 1.0;
-        if (const Interior* in = prim.interior) {
-            if (interiors.empty()) ior = in->ior;
-            else if (interiors.contains(in)) ior = interiors.size == 1 ? 1.0 / in->ior : interiors.back()->ior / in->ior;
-            else ior = in->ior / interiors.back()->ior;
-        }
-        return ior;
-    };
 
     // The layers, top first (ComputeLightedTexture), while enough of them shows through: each
     // adds its own light filtered by the layers above; each reflects by its own finish with the
@@ -230,7 +231,7 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     for (std::size_t layer = 0; layer < layers && (layer == 0 || trans > adc); ++layer) {
         const Pigment& pigment = layer == 0 ? texture.pigment : texture.below[layer - 1].pigment;
         const Finish& finish = layer == 0 ? texture.finish : texture.below[layer - 1].finish;
-        const LayerTerms t = layerTerms(pigment, finish, hit.point, cosIncidence, finish.fresnel ? fresnelIor() : 1.0);
+        const LayerTerms t = layerTerms(pigment, finish, hit.point, cosIncidence, finish.fresnel ? fresnelIor(prim, interiors) : 1.0);
         const Colour& C = t.pigment;
         const Rgb& reflec = t.reflec;
         if ((reflec != 0.0).any()) {

@@ -186,6 +186,9 @@ private:
 
 // The facing shading normal at a hit (inverse flag applied, turned towards the ray).
 Vec3 facingNormal(const Hit& hit, const Ray& ray);
+// The relative ior fresnel reflection uses at a surface of `prim` met by a ray inside
+// `interiors`: inverted with respect to refraction (ComputeRelativeIOR).
+double fresnelIor(const Primitive& prim, const InteriorStack& interiors);
 // The Fresnel-or-falloff reflectivity of a finish at incidence cosine `cosIncidence`
 // (ComputeReflectivity), and the metallic tint; `ior` is the relative ior for fresnel.
 Rgb reflectivity(const Finish& finish, double cosIncidence, double ior, const Rgb& pigment);

@@ -574,10 +574,10 @@ bool PencilTracer::reflectionsMiss(const Primitive& prim, const Primitive& surfa
     // Only the reflection is sent (an opaque pigment lets nothing through to refract), from
     // the hit along the mirror direction as ExactTracer::reflection computes it; past
     // max_trace_level every one is cut off. Otherwise the set of them must provably meet
-    // nothing, as trace() proves a set that misses (the plane they leave cannot be met again).
-    // Fresnel reflection depends on the interior's ior: left to respond.
+    // nothing, as trace() proves a set that misses (the plane they leave cannot be met again;
+    // a disc is not excluded from its own mirror rays, nor from its own shadow volumes).
     const Finish& finish = prim.texture->finish;
-    if (prim.texture->pigment.hasTransparency() || finish.fresnel) return false;
+    if (prim.texture->pigment.hasTransparency()) return false;
     if ((finish.reflectionMax == 0.0).all() && (finish.reflectionMin == 0.0).all()) return true;
     if (level >= scene_.settings.maxTraceLevel) return true;
     PencilFrame& f = ctx.frame();
@@ -625,20 +625,21 @@ void PencilTracer::lightFromModel(const Vec3& normal, const exact::ShadowHints& 
 void PencilTracer::colourFromModel(const Primitive& prim, RaySet rays, const Vec3& normal, int level,
                                    const InteriorStack& interiors, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     // What respond, the lights and the reflection's trace would give, term for term in the
-    // same order (one opaque layer, no fresnel, no fog): local + albedo * E + reflec * background,
+    // same order (one opaque layer, no fog): local + albedo * E + reflec * background,
     // the reflection cut off as trace() cuts it; the only approximation is E's.
     PencilFrame& f = ctx.frame();
     const Texture& texture = *prim.texture; // one layer, no interior texture (lightable)
     const Finish& finish = texture.finish;
     const std::vector<std::size_t>& members = f.lightOrder;
     const bool sent = !f.mirrored.empty() && f.mirrored.size() == members.size();
+    const double ior = finish.fresnel ? exact::fresnelIor(prim, interiors) : 1.0; // as respond takes it
     const Settings& st = scene_.settings;
     for (std::size_t k = 0; k < members.size(); ++k) {
         const std::size_t i = members[k];
         if (!f.lit[i]) continue;
         const PencilRay& r = rays[i];
         const exact::LayerTerms t =
-            tracer_.layerTerms(texture.pigment, finish, f.hits[i].point, -r.ray.direction.dot(normal), 1.0);
+            tracer_.layerTerms(texture.pigment, finish, f.hits[i].point, -r.ray.direction.dot(normal), ior);
         const Rgb local = t.local + t.albedo * f.litEnergy[i];
         const Rgb bound = t.albedo.abs() * f.litBound[i];
         const Rgb pathBound = r.path.abs() * bound;
