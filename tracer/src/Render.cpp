@@ -226,7 +226,8 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
             }
             Rgb c = colour[r.slot], e = error[r.slot];
             // The bounds of a pixel's approximations add up; over the tolerance, trace it exactly.
-            if (!budget.within(c, e)) {
+            // (Below the encoding's steepest slope no value needs the per-channel test.)
+            if (!((budget.surelyWithin(e.maxCoeff()) && c.isFinite().all()) || budget.within(c, e))) {
                 c = tracer.trace(r.ray, 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch);
                 e = Rgb::Zero();
                 fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
