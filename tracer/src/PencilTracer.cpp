@@ -174,6 +174,9 @@ public:
         if (unshared_) return false;
         if (pigment_.kind == Pigment::Kind::Solid) return true;
         if (pigment_.kind != Pigment::Kind::Checker) return false; // other patterns vary continuously
+        // Turbulence moves the point before the cells are looked up: the edges are no longer
+        // the cells' planes, and the distance below bounds nothing.
+        if (pigment_.turbulence && !pigment_.turbulence->amount.isZero(0)) return false;
         const auto& inv = pigment_.transform.inverse;
         Vec3 q = inv.block<3, 3>(0, 0) * point + inv.block<3, 1>(0, 3);
         double size = point.norm();
@@ -465,13 +468,24 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
     }
 
     // A plane: its depth along each ray is a closed form, so prove before computing hits.
-    if (surface.kind == PrimitiveKind::Plane && surface.unrestricted()) {
+    // The depths are those Primitive::intersect computes (the same expressions), each within
+    // the tolerances the nearest-hit search applies to it, so the hits are kept as they are.
+    PencilFrame& f = ctx.frame();
+    std::vector<Hit>& hits = f.hits;
+    std::vector<char>& state = f.state; // 0 no hit, 1 exact hit, 2 predicted
+    hits.resize(n);
+    const bool plane = surface.kind == PrimitiveKind::Plane && surface.unrestricted();
+    if (plane) {
         double farthest = 0.0;
-        for (const PencilRay& r : rays) {
-            double nd = surface.normal.dot(r.ray.direction);
-            double t = -(surface.normal.dot(r.ray.origin) + surface.planeD) / nd;
-            if (!(std::abs(nd) >= exact::kEpsilon && t >= exact::kDepthTolerance && t <= exact::kMaxDistance)) return false;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Ray& r = rays[i].ray;
+            double nd = surface.normal.dot(r.direction);
+            double t = -(surface.normal.dot(r.origin) + surface.planeD) / nd;
+            if (!(std::abs(nd) >= exact::kEpsilon && t >= exact::kDepthTolerance && t <= exact::kMaxDistance &&
+                  t >= exact::kMinIsectDepth))
+                return false;
             farthest = std::max(farthest, t);
+            hits[i] = Hit{t, r.origin + t * r.direction, &surface, 0};
         }
         if (!outOfReach(cone, farthest, &surface, from, rays, ctx)) return false;
         proven = true;
@@ -484,11 +498,7 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
     const bool paraxial = paraxial_ && sendsNoRays(surface) && surface.kind != PrimitiveKind::Plane &&
                           paraxialQuadric(surface).has_value();
     const double k = interiors.empty() ? 1.0 : interiors.back()->ior;
-    PencilFrame& f = ctx.frame();
-    std::vector<Hit>& hits = f.hits;
     std::vector<ParaxialPrediction>& predicted = f.predicted;
-    std::vector<char>& state = f.state; // 0 no hit, 1 exact hit, 2 predicted
-    hits.resize(n);
     predicted.resize(n);
     state.assign(n, 0);
     auto exactHit = [&](std::size_t i) {
@@ -530,6 +540,11 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
             }
             first = last;
         }
+    } else if (plane) { // the hits above, counted as the search for each would count them
+        state.assign(n, 1);
+        ctx.stats.surfaceHits += n;
+        ctx.rays.listSearches += n;
+        ctx.rays.tests += n;
     } else {
         for (std::size_t i = 0; i < n; ++i) exactHit(i);
     }
