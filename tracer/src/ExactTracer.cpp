@@ -179,10 +179,10 @@ Rgb ExactTracer::combine(const SurfaceResponse& r, const Rgb* colours) {
     return result;
 }
 
-LayerTerms ExactTracer::layerTerms(const Pigment& pigment, const Finish& finish, const Vec3& point, double cosIncidence,
+LayerTerms ExactTracer::layerTerms(const Colour& pigment, const Finish& finish, double cosIncidence,
                                    double fresnelIor) const {
     LayerTerms t;
-    t.pigment = pigmentAt(pigment, point);
+    t.pigment = pigment;
     const Rgb rgb = t.pigment.rgb();
     // Reflectivity (ComputeReflectivity) and what scales the reflection ray's weight.
     const bool reflective = (finish.reflectionMax != 0.0).any() || (finish.reflectionMin != 0.0).any();

@@ -99,6 +99,9 @@ struct LayerTerms {
     double att = 1.0, reflectionScale = 0.0;
 };
 
+// The pigment's colour at a world point (solid colour or a pattern, Pattern.h).
+Colour pigmentAt(const Pigment& pigment, const Vec3& point);
+
 // The cosines of a spotlight's radius and falloff angles.
 struct SpotCosines {
     double radius = 0, falloff = 0;
@@ -125,7 +128,11 @@ public:
     // One layer's terms at `point` for a ray meeting it at `cosIncidence` (fresnelIor: the
     // relative ior fresnel reflection uses); respond is made of these.
     LayerTerms layerTerms(const Pigment& pigment, const Finish& finish, const Vec3& point, double cosIncidence,
-                          double fresnelIor) const;
+                          double fresnelIor) const {
+        return layerTerms(pigmentAt(pigment, point), finish, cosIncidence, fresnelIor);
+    }
+    // The same for the pigment's value there (known to be the same over a set of points).
+    LayerTerms layerTerms(const Colour& pigment, const Finish& finish, double cosIncidence, double fresnelIor) const;
     // local + sum of coefficient * colour^(1/exponent) over the secondary rays' colours.
     static Rgb combine(const SurfaceResponse& response, const Rgb* colours);
     // One secondary ray's term: coefficient * colour^(1/exponent).
@@ -203,8 +210,5 @@ double cubicSpline(double low, double high, double pos);
 double lightAttenuation(const LightSource& light, const SpotCosines& cone, double cosSpot, double distance);
 // POV-Ray's empirical metallic term for a cosine, and the light colour it tints.
 double metallicF(double cosine);
-
-// The pigment's colour at a world point (solid colour or a pattern, Pattern.h).
-Colour pigmentAt(const Pigment& pigment, const Vec3& point);
 
 } // namespace pencil::exact

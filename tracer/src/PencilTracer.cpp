@@ -629,8 +629,10 @@ void PencilTracer::lightFromModel(const Vec3& normal, const exact::ShadowHints& 
     const Vec3 p0 = f.hits[sample].point;
     double radius2 = 0.0;
     for (std::size_t i : members) radius2 = std::max(radius2, (f.hits[i].point - p0).squaredNorm());
+    f.patchCentre = p0;
+    f.patchRadius = std::sqrt(radius2) * (1.0 + 1e-9) + 1e-12; // a ball about p0 holding every hit
     LinearLighting model;
-    if (!model.build(scene_.lights, hints.culledLights, p0, normal, std::sqrt(radius2) * (1.0 + 1e-9) + 1e-12)) return;
+    if (!model.build(scene_.lights, hints.culledLights, p0, normal, f.patchRadius)) return;
     for (std::size_t i : members) {
         f.litEnergy[i] = model.at(f.hits[i].point, f.litBound[i]);
         f.lit[i] = 1;
@@ -649,12 +651,19 @@ void PencilTracer::colourFromModel(const Primitive& prim, RaySet rays, const Vec
     const bool sent = !f.mirrored.empty() && f.mirrored.size() == members.size();
     const double ior = finish.fresnel ? exact::fresnelIor(prim, interiors) : 1.0; // as respond takes it
     const Settings& st = scene_.settings;
+    // A pigment that is the same at every hit of the patch (solid, or a checker whose cell
+    // edges all lie beyond the patch's ball in its plane) is looked up once: the same colour
+    // each hit's own lookup returns.
+    const CheckerGuard cells(texture.pigment, &normal);
+    const bool uniform = cells.constantNear(f.patchCentre, f.patchRadius);
+    const Colour pigment = uniform ? exact::pigmentAt(texture.pigment, f.patchCentre) : Colour{};
     for (std::size_t k = 0; k < members.size(); ++k) {
         const std::size_t i = members[k];
         if (!f.lit[i]) continue;
         const PencilRay& r = rays[i];
-        const exact::LayerTerms t =
-            tracer_.layerTerms(texture.pigment, finish, f.hits[i].point, -r.ray.direction.dot(normal), ior);
+        const double cosIncidence = -r.ray.direction.dot(normal);
+        const exact::LayerTerms t = uniform ? tracer_.layerTerms(pigment, finish, cosIncidence, ior)
+                                            : tracer_.layerTerms(texture.pigment, finish, f.hits[i].point, cosIncidence, ior);
         const Rgb local = t.local + t.albedo * f.litEnergy[i];
         const Rgb bound = t.albedo.abs() * f.litBound[i];
         const Rgb pathBound = r.path.abs() * bound;

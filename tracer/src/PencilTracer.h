@@ -83,6 +83,8 @@ struct PencilFrame {
     std::vector<char> lit;                 // light from a LinearLighting model (litEnergy, litBound)
     std::vector<PencilRay> mirrored;       // a flat patch's reflected rays, by member (lightOrder)
     std::vector<Rgb> litEnergy, litBound;
+    Vec3 patchCentre = Vec3::Zero(); // the flat patch's model point and a ball about it holding its hits
+    double patchRadius = 0.0;
     std::vector<std::size_t> lightOrder;
     std::vector<Group> groups;
     std::size_t groupCount = 0;
