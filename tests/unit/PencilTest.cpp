@@ -7,6 +7,7 @@
 #include "PencilVolume.h"
 #include "ShadingBound.h"
 #include "TestScene.h"
+#include "pencil/tracer/Render.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -238,4 +239,33 @@ TEST_CASE("pencil volumes: a ray set's cone and a shadow cone never miss an obje
         }
     }
     CHECK(meets > 100);
+}
+
+TEST_CASE("error through a negative reflection exponent: colour^(1/E) falls, its bound holds either way", "[pencil]") {
+    // A floor reflecting a ball whose shading is shared with an error; the reflected colour
+    // enters the floor's colour as c^(1/E) with E = -1. At a wide tolerance the error is kept
+    // and carried through the power (a bound taken only on its rising side came out negative).
+    const Scene scene = test::parseText(R"(global_settings { assumed_gamma 1.0 }
+        camera { location <0, 1.5, -4> look_at <0, 0.5, 0> angle 45 }
+        light_source { <-3, 3, -3> color rgb 1 }
+        background { color rgb <0.3, 0.4, 0.5> }
+        sphere { <0, 0.8, 0>, 0.8 pigment { color rgb <0.9, 0.7, 0.3> } finish { diffuse 0.8 phong 0.3 } }
+        plane { y, 0 pigment { color rgb 0.3 } finish { reflection { 0.5 exponent -1 } } })")
+                            .scene;
+    RenderOptions o;
+    o.width = 160;
+    o.height = 120;
+    o.threads = 1;
+    o.tolerance = 16;
+    RenderStats stats;
+    const Framebuffer pencil = renderPencil(scene, o, &stats);
+    const Framebuffer exact = renderExact(scene, o, nullptr);
+    double worst = 0, largestBound = 0;
+    for (std::size_t i = 0; i < pencil.rgb.size(); ++i) {
+        const double d = std::abs(double(pencil.rgb[i]) - exact.rgb[i]);
+        worst = std::max(worst, d / (pencil.error[i] + 1e-6 * std::abs(exact.rgb[i]) + 1e-9));
+        largestBound = std::max(largestBound, double(pencil.error[i]));
+    }
+    CHECK(largestBound > 0); // approximations were kept
+    CHECK(worst <= 1.0);
 }

@@ -16,9 +16,10 @@ public:
 
     // Steps of the 8-bit output that an error `e` around the value `v` can move a channel by.
     double steps(double v, double e) const;
+    // (A NaN error, from an unbounded term times a zero coefficient, is not within.)
     bool within(const Rgb& value, const Rgb& error) const {
         for (int k = 0; k < 3; ++k)
-            if (error[k] > 0.0 && steps(value[k], error[k]) > tolerance_) return false;
+            if (!(error[k] <= 0.0) && steps(value[k], error[k]) > tolerance_) return false;
         return true;
     }
     // Whether an error e is within the tolerance around any value: a test without the value,

@@ -323,7 +323,7 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
     // With an uncertainty: how far the light direction and distance can move.
     double dL = 0.0, dDistance = 0.0;
     if (u) {
-        if (!(u->pointError < 0.5 * distance)) {
+        if (!(u->pointError < 0.5 * distance) || !pencils::monotoneTerms(light, finish)) {
             u->ok = false;
             return Rgb::Zero();
         }

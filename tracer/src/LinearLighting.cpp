@@ -66,6 +66,7 @@ bool LinearLighting::build(const std::vector<LightSource>& lights, std::uint64_t
         if (li < 64 && (culled >> li & 1u)) continue;
         const LightSource& light = lights[li];
         if (light.fadePower > 0.0 && std::abs(light.fadeDistance) > exact::kEpsilon) return false; // no bound here
+        if (light.spotlight && light.tightness < 0.0) return false; // c^t falls with c: spotTerms' bounds assume it grows
         const double colourMax = light.colour.abs().maxCoeff();
         const Vec3 spotDir = light.spotlight || light.parallel ? Vec3((light.pointAt - light.position).normalized())
                                                                : Vec3::Zero();

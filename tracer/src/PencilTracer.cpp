@@ -136,14 +136,16 @@ bool lightable(const Primitive& p) {
     return f.diffuse > 0.0 && f.brilliance == 1.0 && f.phong == 0.0 && f.specular == 0.0;
 }
 
-// |x^(1/E) - y^(1/E)| for y within e of x, channel by channel.
+// |x^(1/E) - y^(1/E)| for y within e of x, channel by channel: the power is monotone, so its
+// largest change is at one end of the range, rising for E > 0 and falling for E < 0 (where
+// a range reaching zero has no bound: infinite, and the pixel is traced exactly).
 Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
     if (exponent == 1.0) return e;
     Rgb out;
     for (int k = 0; k < 3; ++k) {
         double p = 1.0 / exponent, v = std::max(x[k], 0.0);
         double at = std::pow(v, p);
-        out[k] = std::max(std::pow(v + e[k], p) - at, at - std::pow(std::max(v - e[k], 0.0), p));
+        out[k] = std::max(std::abs(std::pow(v + e[k], p) - at), std::abs(at - std::pow(std::max(v - e[k], 0.0), p)));
     }
     return out;
 }

@@ -227,7 +227,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
             Rgb c = colour[r.slot], e = error[r.slot];
             // The bounds of a pixel's approximations add up; over the tolerance, trace it exactly.
             // (Below the encoding's steepest slope no value needs the per-channel test.)
-            if (!((budget.surelyWithin(e.maxCoeff()) && c.isFinite().all()) || budget.within(c, e))) {
+            if (!((budget.surelyWithin(e.maxCoeff()) && c.isFinite().all() && e.isFinite().all()) || budget.within(c, e))) {
                 c = tracer.trace(r.ray, 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch);
                 e = Rgb::Zero();
                 fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;

@@ -18,6 +18,15 @@ double powerVariation(double c, double v, double s, double delta) {
     return v * std::max(up, down);
 }
 
+bool monotoneTerms(const LightSource& light, const Finish& finish) {
+    if (light.spotlight && light.tightness < 0.0) return false;
+    if (light.fadePower > 0.0 && std::abs(light.fadeDistance) > exact::kEpsilon && light.fadeDistance < 0.0) return false;
+    if (finish.diffuse != 0.0 && finish.brilliance < 0.0) return false;
+    if (finish.phong != 0.0 && finish.phongSize < 0.0) return false;
+    if (finish.specular != 0.0 && !(finish.roughness > 0.0)) return false;
+    return true;
+}
+
 double attenuationVariation(const LightSource& light, double cosSpot, double distance, double dCos, double dDistance) {
     // The spot factor grows with the cosine, the fade falls with the distance.
     double a = exact::lightAttenuation(light, cosSpot, distance);

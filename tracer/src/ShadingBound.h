@@ -24,6 +24,13 @@ struct ShadingUncertainty {
 // change is small.
 double powerVariation(double c, double v, double s, double delta);
 
+// Whether the bound's premises hold for a light and a finish: each term monotone in its one
+// cosine or distance the way powerVariation and attenuationVariation assume. POV-Ray accepts
+// negative exponents and fade distances, which turn them around (a spot factor cos^t falling
+// toward the axis, a negative fade, a highlight growing away from the mirror direction); no
+// bound is given for those, and their points are traced exactly.
+bool monotoneTerms(const LightSource& light, const Finish& finish);
+
 // An upper bound of the change of a light's attenuation (spot cone and distance fade) when
 // the cosine to its axis moves by up to dCos and the distance by up to dDistance.
 double attenuationVariation(const LightSource& light, double cosSpot, double distance, double dCos, double dDistance);
