@@ -222,13 +222,33 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
             unget(t);
             l.colour = parseColour().rgb();
             break;
-        case kw_spotlight: l.spotlight = true; break;
+        // POV-Ray keeps one light type, the last keyword's (Parse_Light_Source): `shadowless`
+        // makes a fill light, which a later `spotlight` turns back into a spotlight (casting
+        // shadows again, its cone reset to the defaults); a fill light has no spot cone.
+        case kw_spotlight:
+            l.spotlight = true;
+            l.shadowless = false;
+            l.radius = LightSource{}.radius;
+            l.falloff = LightSource{}.falloff;
+            l.tightness = LightSource{}.tightness;
+            break;
         case kw_parallel: l.parallel = true; break;
-        case kw_shadowless: l.shadowless = true; break;
-        case kw_point_at: l.pointAt = parseVector3(); break;
-        case kw_radius: l.radius = parseFloat(); break;
-        case kw_falloff: l.falloff = parseFloat(); break;
-        case kw_tightness: l.tightness = parseFloat(); break;
+        case kw_shadowless:
+            l.shadowless = true;
+            l.spotlight = false;
+            break;
+        case kw_point_at:
+            if (!l.spotlight && !l.parallel) error(t, "'point_at' cannot be used with a standard light source (only after spotlight or parallel)");
+            l.pointAt = parseVector3();
+            break;
+        case kw_radius:
+        case kw_falloff:
+        case kw_tightness: {
+            if (!l.spotlight) error(t, "'" + spelling(t) + "' cannot be used with a standard light source (only after spotlight)");
+            const double v = parseFloat();
+            (t.is(kw_radius) ? l.radius : t.is(kw_falloff) ? l.falloff : l.tightness) = v;
+            break;
+        }
         case kw_fade_distance: l.fadeDistance = parseFloat(); break;
         case kw_fade_power: l.fadePower = parseFloat(); break;
         case kw_cylinder: {
