@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 using namespace pencil;
 using namespace pencil::pencils;
@@ -268,4 +269,39 @@ TEST_CASE("error through a negative reflection exponent: colour^(1/E) falls, its
     }
     CHECK(largestBound > 0); // approximations were kept
     CHECK(worst <= 1.0);
+}
+
+TEST_CASE("pencil volumes: the ball held by an intersection of spheres holds every hit on it", "[pencil]") {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    int hits = 0;
+    for (int k = 0; k < 40; ++k) {
+        // Two overlapping spheres (thin lenses, thick ones, one nearly inside the other).
+        const Vec3 c1(uni(rng), uni(rng), uni(rng));
+        const double r1 = 0.5 + std::abs(uni(rng)), r2 = 0.5 + std::abs(uni(rng));
+        const Vec3 c2 = c1 + (std::abs(r1 - r2) + (0.05 + 0.9 * std::abs(uni(rng))) * (r1 + r2 - std::abs(r1 - r2))) *
+                                 Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+        std::ostringstream text;
+        text.precision(17);
+        text << "intersection { sphere { <" << c1.x() << ", " << c1.y() << ", " << c1.z() << ">, " << r1 << " } sphere { <"
+             << c2.x() << ", " << c2.y() << ", " << c2.z() << ">, " << r2 << " } }";
+        const Setup s = load(text.str());
+        const exact::Primitive* lens = nullptr;
+        for (int i = 0; i < 400; ++i) {
+            const Vec3 from = c1 + 6.0 * Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+            const Vec3 to = 0.5 * (c1 + c2) + 0.8 * Vec3(uni(rng), uni(rng), uni(rng));
+            exact::Hit hit;
+            if (!exactHit(s, exact::Ray{from, (to - from).normalized()}, hit)) continue;
+            lens = hit.primitive->top;
+            ++hits;
+            REQUIRE((hit.point - lens->ballCentre).norm() <= lens->ballRadius);
+        }
+        // Never looser than the ball around the box, and for a thin lens much tighter.
+        if (lens) CHECK(lens->ballRadius <= 0.5 * (lens->bounds.max - lens->bounds.min).norm() + 1e-9);
+    }
+    CHECK(hits > 2000);
+    const Setup thin = load("intersection { sphere { <0, 0, -0.7>, 1 } sphere { <0, 0, 0.7>, 1 } }");
+    exact::Hit hit;
+    REQUIRE(exactHit(thin, exact::Ray{Vec3(0, 0, -5), Vec3::UnitZ()}, hit));
+    CHECK(hit.primitive->top->ballRadius == Approx(std::sqrt(1.0 - 0.49)).epsilon(1e-6)); // the rim's circle
 }

@@ -461,9 +461,8 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
     // A bounded surface: nothing else may lie in the cone before its far side.
     bool proven = false;
     if (!surface.bounds.infinite()) {
-        bool ball = surface.kind == PrimitiveKind::Sphere && surface.unrestricted();
-        Vec3 c = ball ? surface.centre : Vec3(0.5 * (surface.bounds.min + surface.bounds.max));
-        double r = ball ? surface.radius : 0.5 * (surface.bounds.max - surface.bounds.min).norm();
+        const Vec3& c = surface.ballCentre; // a ball holding the surface: every hit lies in it
+        const double r = surface.ballRadius;
         double far = (c - cone.apex).dot(cone.axis) + r - cone.setBack;
         // Nothing before the far side: proven without the hits; else the hits may still be.
         proven = outOfReach(cone, std::max(far, 0.0), &surface, from, rays, ctx);

@@ -80,20 +80,12 @@ struct ShadowCapsule {
     Aabb bounds() const;
 };
 
-// A volume's test against a box, through the box's bounding ball (the volumes' tests are exact
-// for balls, and so conservative for boxes).
-template <class Volume>
-bool mayMeetBox(const Volume& v, const Aabb& box) {
-    return v.mayMeetBall(0.5 * (box.min + box.max), 0.5 * (box.max - box.min).norm());
-}
-
-// A volume's test against a bounded top-level object: its own sphere where it is one, else
-// its bounding box.
+// A volume's test against a bounded top-level object: its box against the volume's, then the
+// ball holding it (its own sphere, a lens's, or its box's; Primitive::ballRadius).
 template <class Volume>
 bool mayMeetObject(const Volume& v, const Aabb& volumeBounds, const Primitive& p) {
     if (!volumeBounds.overlaps(p.bounds)) return false;
-    if (p.kind == exact::PrimitiveKind::Sphere && p.unrestricted()) return v.mayMeetBall(p.centre, p.radius * (1 + 1e-9));
-    return mayMeetBox(v, p.bounds);
+    return v.mayMeetBall(p.ballCentre, p.ballRadius);
 }
 
 } // namespace pencil::pencils

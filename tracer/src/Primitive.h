@@ -5,6 +5,7 @@
 #include "pencil/parser/Scene.h"
 #include "pencil/tracer/Quadric.h"
 
+#include <cmath>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -97,6 +98,11 @@ struct Primitive {
     // Neither clipped nor bounded: its hits are all of its surface's.
     bool unrestricted() const { return clips.empty() && boundedBy.empty() && !boxBounded; }
     Aabb bounds;
+    // A ball holding every point of the surface, for the pencil volumes' tests (exact for
+    // balls): the sphere itself, the lens two spheres of an intersection bound (much tighter
+    // than the ball around their box), else the ball around `bounds`; radius infinite if none.
+    Vec3 ballCentre = Vec3::Zero();
+    double ballRadius = INFINITY;
 
     // All intersections with 0 < depth (after the primitive's own tolerances and clipping).
     void intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& tests) const;

@@ -198,7 +198,66 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
     if (p.inverted && p.kind != PrimitiveKind::Union && p.kind != PrimitiveKind::Merge &&
         p.kind != PrimitiveKind::Intersection)
         p.bounds = Aabb{}; // an inverted primitive's surface is bounded, but keep culling conservative
+    containingBall(p);
     return &p;
+}
+
+namespace {
+
+// The least ball known to hold the intersection of two balls (c1, r1) and (c2, r2), or
+// infinite if they do not meet. Where the spheres meet in a circle (radius a, centre m, at x1
+// from c1 along the line of centres), the lens is two caps on that circle; a cap whose ball's
+// centre lies behind its base (x1 >= 0 for the first, x1 <= d for the second) is within a of
+// m: a point at height z over the base, off the axis by rho, has rho^2 + z^2 <=
+// r1^2 - (x1 + z)^2 + z^2 = a^2 - 2 x1 z <= a^2. Else the smaller ball holds it.
+void lensBall(const Vec3& c1, double r1, const Vec3& c2, double r2, Vec3& centre, double& radius) {
+    const double d = (c2 - c1).norm();
+    centre = r1 <= r2 ? c1 : c2;
+    radius = std::min(r1, r2);
+    if (d >= r1 + r2) { // apart or touching: at most a point in common, held by either ball
+        return;
+    }
+    if (d <= std::abs(r1 - r2) || !(d > 0.0)) return; // one inside the other: the smaller
+    const double x1 = (d * d + r1 * r1 - r2 * r2) / (2.0 * d);
+    const double a2 = r1 * r1 - x1 * x1;
+    if (x1 < 0.0 || x1 > d || !(a2 > 0.0)) return;
+    const double a = std::sqrt(a2);
+    if (a < radius) {
+        centre = c1 + (x1 / d) * (c2 - c1);
+        radius = a;
+    }
+}
+
+} // namespace
+
+void SceneGeometry::containingBall(Primitive& p) {
+    if (p.kind == PrimitiveKind::Sphere && p.unrestricted() && !p.inverted) {
+        p.ballCentre = p.centre;
+        p.ballRadius = p.radius * (1 + 1e-9);
+        return;
+    }
+    if (!p.bounds.infinite()) {
+        p.ballCentre = 0.5 * (p.bounds.min + p.bounds.max);
+        p.ballRadius = 0.5 * (p.bounds.max - p.bounds.min).norm();
+    }
+    if (p.kind != PrimitiveKind::Intersection) return;
+    // Every pair of plain spheres among the children holds the whole intersection (clips and
+    // bounded_by only take from it). The ball is grown by a relative margin for rounding.
+    for (std::size_t i = 0; i < p.children.size(); ++i)
+        for (std::size_t j = i + 1; j < p.children.size(); ++j) {
+            const Primitive& a = *p.children[i];
+            const Primitive& b = *p.children[j];
+            auto plain = [](const Primitive& s) { return s.kind == PrimitiveKind::Sphere && s.unrestricted() && !s.inverted; };
+            if (!plain(a) || !plain(b)) continue;
+            Vec3 c;
+            double r;
+            lensBall(a.centre, a.radius, b.centre, b.radius, c, r);
+            r = r * (1 + 1e-9) + 1e-9 * (c.cwiseAbs().maxCoeff() + a.radius + b.radius);
+            if (r < p.ballRadius) {
+                p.ballCentre = c;
+                p.ballRadius = r;
+            }
+        }
 }
 
 SceneGeometry::SceneGeometry(const Scene& scene) {

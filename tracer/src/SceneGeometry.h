@@ -62,6 +62,7 @@ private:
         bool inherited = false, standsAlone = true, heldFlag = false;
     };
     const Primitive* build(const Object& object, bool invert, ShadowPath path);
+    static void containingBall(Primitive& p); // sets p.ballCentre, p.ballRadius
     int buildBvh(int first, int count);
     // Visits the bounded objects whose boxes the ray meets before maxDepth (read at every node:
     // a nearest-hit search shortens it as it goes), nearer subtrees first; stops when visit
