@@ -82,10 +82,17 @@ struct ShadowCapsule {
 
 // A volume's test against a bounded top-level object: its box against the volume's, then the
 // ball holding it (its own sphere, a lens's, or its box's; Primitive::ballRadius).
+// An intersection lies in each of its plain sphere children too: a volume must meet all of
+// them (a lens seen edge on is much thinner than its ball).
 template <class Volume>
 bool mayMeetObject(const Volume& v, const Aabb& volumeBounds, const Primitive& p) {
-    if (!volumeBounds.overlaps(p.bounds)) return false;
-    return v.mayMeetBall(p.ballCentre, p.ballRadius);
+    if (!volumeBounds.overlaps(p.bounds) || !v.mayMeetBall(p.ballCentre, p.ballRadius)) return false;
+    if (p.kind == exact::PrimitiveKind::Intersection)
+        for (const Primitive* c : p.children)
+            if (c->kind == exact::PrimitiveKind::Sphere && c->unrestricted() && !c->inverted &&
+                !v.mayMeetBall(c->centre, c->radius * (1 + 1e-9)))
+                return false;
+    return true;
 }
 
 } // namespace pencil::pencils
