@@ -66,6 +66,21 @@ bool departs(const Primitive& p, ConstRaySet rays) {
     return true;
 }
 
+// No ray of the set meets the plane `p` before depth `length`: a ray meets a plane at most
+// once, at the depth Primitive::intersect computes (the same expression), so this is decided
+// ray by ray where a volume that holds the rays would graze the plane (camera rays just above
+// the horizon, whose circular cone dips below it far away). A margin keeps it on the safe side.
+bool raysMissPlane(const Primitive& p, ConstRaySet rays, double length) {
+    if (p.kind != PrimitiveKind::Plane || !p.unrestricted()) return false;
+    for (const PencilRay& r : rays) {
+        const double nd = p.normal.dot(r.ray.direction);
+        const double t = -(p.normal.dot(r.ray.origin) + p.planeD) / nd;
+        if (std::abs(nd) < exact::kEpsilon) continue; // parallel: Primitive::intersect finds no hit
+        if (!(t < -1e-9 * (1.0 + std::abs(t)) || t > length * (1.0 + 1e-9) + 1e-9)) return false;
+    }
+    return true;
+}
+
 // Every hit is on the outside of a convex surface (its facing normal is the outward one), so
 // that a shadow ray leaving it toward a light on that side cannot meet it again. A plane has
 // no inside: a ray leaving it never returns.
@@ -325,7 +340,7 @@ bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitiv
     if (!geometry_.objectsMeeting(reach, false, kCandidateLimit, near)) return false;
     bool fromDeparts = from && from != surface && departs(*from, rays);
     for (const Primitive* p : near)
-        if (p != surface && !(fromDeparts && p == from)) return false;
+        if (p != surface && !(fromDeparts && p == from) && !raysMissPlane(*p, rays, length)) return false;
     return true;
 }
 
