@@ -66,17 +66,33 @@ bool departs(const Primitive& p, ConstRaySet rays) {
     return true;
 }
 
-// No ray of the set meets the plane `p` before depth `length`: a ray meets a plane at most
-// once, at the depth Primitive::intersect computes (the same expression), so this is decided
-// ray by ray where a volume that holds the rays would graze the plane (camera rays just above
-// the horizon, whose circular cone dips below it far away). A margin keeps it on the safe side.
-bool raysMissPlane(const Primitive& p, ConstRaySet rays, double length) {
-    if (p.kind != PrimitiveKind::Plane || !p.unrestricted()) return false;
+// No ray of the set meets the plane or sphere `p` before depth `length`, decided ray by ray
+// where a volume that holds the rays grazes it (camera rays just above the horizon, whose
+// circular cone dips below it far away; pencils beside a ball's silhouette, whose cone takes
+// in its rim). A ray meets a plane once, at the depth Primitive::intersect computes (the same
+// expression), and a sphere within its chord; margins keep the answer on the safe side.
+bool raysMiss(const Primitive& p, ConstRaySet rays, double length) {
+    if (!p.unrestricted() || p.inverted) return false;
+    const double far = length * (1.0 + 1e-9) + 1e-9;
+    if (p.kind == PrimitiveKind::Plane) {
+        for (const PencilRay& r : rays) {
+            const double nd = p.normal.dot(r.ray.direction);
+            const double t = -(p.normal.dot(r.ray.origin) + p.planeD) / nd;
+            if (std::abs(nd) < exact::kEpsilon) continue; // parallel: Primitive::intersect finds no hit
+            if (!(t < -1e-9 * (1.0 + std::abs(t)) || t > far)) return false;
+        }
+        return true;
+    }
+    if (p.kind != PrimitiveKind::Sphere) return false;
+    const double r2 = p.radius * p.radius;
     for (const PencilRay& r : rays) {
-        const double nd = p.normal.dot(r.ray.direction);
-        const double t = -(p.normal.dot(r.ray.origin) + p.planeD) / nd;
-        if (std::abs(nd) < exact::kEpsilon) continue; // parallel: Primitive::intersect finds no hit
-        if (!(t < -1e-9 * (1.0 + std::abs(t)) || t > length * (1.0 + 1e-9) + 1e-9)) return false;
+        const Vec3 oc = p.centre - r.ray.origin;
+        const double tca = oc.dot(r.ray.direction), oc2 = oc.squaredNorm();
+        const double halfChord2 = r2 - oc2 + tca * tca;
+        const double slack = 1e-9 * (r2 + oc2) + 1e-12;
+        if (halfChord2 < -slack) continue; // the line passes outside the ball
+        const double h = std::sqrt(std::max(halfChord2, 0.0)) + std::sqrt(slack);
+        if (tca + h >= -1e-9 * (1.0 + std::abs(tca)) && tca - h <= far) return false;
     }
     return true;
 }
@@ -340,7 +356,7 @@ bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitiv
     if (!geometry_.objectsMeeting(reach, false, kCandidateLimit, near)) return false;
     bool fromDeparts = from && from != surface && departs(*from, rays);
     for (const Primitive* p : near)
-        if (p != surface && !(fromDeparts && p == from) && !raysMissPlane(*p, rays, length)) return false;
+        if (p != surface && !(fromDeparts && p == from) && !raysMiss(*p, rays, length)) return false;
     return true;
 }
 
