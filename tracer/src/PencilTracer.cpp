@@ -66,16 +66,24 @@ bool departs(const Primitive& p, ConstRaySet rays) {
     return true;
 }
 
-// No ray of the set meets the plane or sphere `p` before depth `length`, decided ray by ray
-// where a volume that holds the rays grazes it (camera rays just above the horizon, whose
-// circular cone dips below it far away; pencils beside a ball's silhouette, whose cone takes
-// in its rim). A ray meets a plane once, at the depth Primitive::intersect computes (the same
-// expression), and a sphere within its chord; margins keep the answer on the safe side.
-bool raysMiss(const Primitive& p, ConstRaySet rays, double length) {
+// No ray of the set meets the plane or sphere `p` inside the truncated cone `reach`, decided
+// ray by ray where the cone grazes it (camera rays just above the horizon, whose circular
+// cone dips below it far away; pencils beside a ball's silhouette, whose cone takes in its
+// rim). A ray stays in the cone up to the depth where its axial coordinate reaches the cone's
+// length (the truncation is axial: an oblique ray goes deeper than the length); it meets a
+// plane once, at the depth Primitive::intersect computes (the same expression), and a sphere
+// within its chord. Margins keep the answer on the safe side.
+bool raysMiss(const Primitive& p, ConstRaySet rays, const RayCone& reach) {
     if (!p.unrestricted() || p.inverted) return false;
-    const double far = length * (1.0 + 1e-9) + 1e-9;
+    auto depthIn = [&](const Ray& r) -> double { // the depth at which the ray leaves the truncated cone
+        const double along = r.direction.dot(reach.axis);
+        if (!(along > 0.1)) return INFINITY;
+        const double t = (reach.length - (r.origin - reach.apex).dot(reach.axis)) / along;
+        return t * (1.0 + 1e-9) + 1e-9 * (1.0 + reach.length);
+    };
     if (p.kind == PrimitiveKind::Plane) {
         for (const PencilRay& r : rays) {
+            const double far = depthIn(r.ray);
             const double nd = p.normal.dot(r.ray.direction);
             const double t = -(p.normal.dot(r.ray.origin) + p.planeD) / nd;
             if (std::abs(nd) < exact::kEpsilon) continue; // parallel: Primitive::intersect finds no hit
@@ -86,6 +94,7 @@ bool raysMiss(const Primitive& p, ConstRaySet rays, double length) {
     if (p.kind != PrimitiveKind::Sphere) return false;
     const double r2 = p.radius * p.radius;
     for (const PencilRay& r : rays) {
+        const double far = depthIn(r.ray);
         const Vec3 oc = p.centre - r.ray.origin;
         const double tca = oc.dot(r.ray.direction), oc2 = oc.squaredNorm();
         const double halfChord2 = r2 - oc2 + tca * tca;
@@ -356,7 +365,7 @@ bool PencilTracer::outOfReach(const RayCone& cone, double length, const Primitiv
     if (!geometry_.objectsMeeting(reach, false, kCandidateLimit, near)) return false;
     bool fromDeparts = from && from != surface && departs(*from, rays);
     for (const Primitive* p : near)
-        if (p != surface && !(fromDeparts && p == from) && !raysMiss(*p, rays, length)) return false;
+        if (p != surface && !(fromDeparts && p == from) && !raysMiss(*p, rays, reach)) return false;
     return true;
 }
 
