@@ -71,6 +71,17 @@ ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry)
     for (const LightSource& light : scene.lights) spotCones_.push_back(light.spotlight ? spotCosines(light) : SpotCosines{});
 }
 
+InteriorStack ExactTracer::containing(const Vec3& origin) const {
+    InteriorStack stack;
+    for (const Primitive* p : geometry_.withInterior()) {
+        // An inverted shape's box is not kept (its own box is what POV-Ray tests): left out.
+        if (p->inverted) continue;
+        if (!((p->bounds.min.array() <= origin.array()).all() && (origin.array() <= p->bounds.max.array()).all())) continue;
+        if (p->inside(origin) && !stack.contains(p->interior)) stack.push(p->interior);
+    }
+    return stack;
+}
+
 Rgb ExactTracer::trace(const Ray& ray, double weight, int level, const InteriorStack& interiors, bool continued,
                        RayCounters& counters, std::vector<Hit>& scratch) const {
     if (level >= scene_.settings.maxTraceLevel || weight < scene_.settings.adcBailout) return Rgb::Zero();

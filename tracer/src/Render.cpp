@@ -7,6 +7,7 @@
 #include "ExactTracer.h"
 #include "PencilTracer.h"
 
+#include <algorithm>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
@@ -184,7 +185,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
                         continue;
                     }
                     ++ctx.rays.camera;
-                    store(px, py, tracer.trace(ray, 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch),
+                    store(px, py, tracer.trace(ray, 1.0, 0, tracer.containing(ray.origin), false, ctx.rays, ctx.scratch),
                           Rgb::Zero());
                 }
             progress.step();
@@ -218,7 +219,25 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         error.resize(rays.size());
         // The tracer reorders the set; each ray keeps its pixel and slot, which is all the loop
         // below reads.
-        pencilTracer.trace(rays, 0, exact::InteriorStack{}, false, nullptr, true, colour.data(), error.data(), ctx);
+        // The camera rays start inside the objects that hold their origins (one stack per set:
+        // a tile whose rays start inside different objects, as an orthographic camera's may
+        // across a surface, is traced ray by ray).
+        const exact::InteriorStack start = rays.empty() ? exact::InteriorStack{} : tracer.containing(rays[0].ray.origin);
+        bool oneStart = true;
+        if (!geometry.withInterior().empty())
+            for (const pencils::PencilRay& r : rays) {
+                const exact::InteriorStack s = tracer.containing(r.ray.origin);
+                oneStart = oneStart && s.size == start.size && std::equal(s.items.begin(), s.items.begin() + s.size, start.items.begin());
+            }
+        if (oneStart) {
+            pencilTracer.trace(rays, 0, start, false, nullptr, true, colour.data(), error.data(), ctx);
+        } else {
+            for (const pencils::PencilRay& r : rays) {
+                colour[r.slot] = tracer.trace(r.ray, 1.0, 0, tracer.containing(r.ray.origin), false, ctx.rays, ctx.scratch);
+                error[r.slot] = Rgb::Zero();
+                fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
+            }
+        }
         for (const pencils::PencilRay& r : rays) {
             if (r.px < xa || r.px >= xb || r.py < ya || r.py >= yb) {
                 fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
@@ -228,7 +247,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
             // The bounds of a pixel's approximations add up; over the tolerance, trace it exactly.
             // (Below the encoding's steepest slope no value needs the per-channel test.)
             if (!((budget.surelyWithin(e.maxCoeff()) && c.isFinite().all() && e.isFinite().all()) || budget.within(c, e))) {
-                c = tracer.trace(r.ray, 1.0, 0, exact::InteriorStack{}, false, ctx.rays, ctx.scratch);
+                c = tracer.trace(r.ray, 1.0, 0, tracer.containing(r.ray.origin), false, ctx.rays, ctx.scratch);
                 e = Rgb::Zero();
                 fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
                 ++ctx.stats.retracedPixels;

@@ -267,6 +267,7 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
         const Primitive* p = build(*o, false, ShadowPath{});
         for (std::size_t i = first; i < store_.size(); ++i) store_[i].top = p;
         ++order_;
+        if (p->interior) withInterior_.push_back(p);
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);
     }

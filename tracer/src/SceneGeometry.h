@@ -16,6 +16,9 @@ struct RayCounters {
 
 class SceneGeometry {
 public:
+    // The top-level objects that have an interior, in scene order (the camera may start inside
+    // them).
+    const std::vector<const Primitive*>& withInterior() const { return withInterior_; }
     explicit SceneGeometry(const Scene& scene);
 
     // Nearest hit with kMinIsectDepth <= depth < maxDepth (POV-Ray's FindIntersection).
@@ -61,6 +64,7 @@ private:
     struct ShadowPath {
         bool inherited = false, standsAlone = true, heldFlag = false;
     };
+    std::vector<const Primitive*> withInterior_; // top-level objects with an interior, in scene order
     const Primitive* build(const Object& object, bool invert, ShadowPath path);
     static void containingBall(Primitive& p); // sets p.ballCentre, p.ballRadius
     int buildBvh(int first, int count);
