@@ -124,7 +124,9 @@ std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
         case kw_roughness: {
             Token at = lookahead();
             fin.roughness = parseFloat();
-            if (fin.roughness <= 0.0) error(at, "roughness must be positive");
+            // POV-Ray takes 1 / roughness as the exponent, and a zero one as the exponent 0
+            // (specular light wherever the half vector is in front), with a warning.
+            if (fin.roughness == 0.0) warning(at, "zero roughness used");
             break;
         }
         case kw_metallic: fin.metallic = startsNumeric(*this, lookahead()) ? parseFloat() : 1.0; break;

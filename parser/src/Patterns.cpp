@@ -83,9 +83,11 @@ void Interpreter::parsePigmentBody(const Token& kw, const Token& open, Punct clo
             else if ((t.is(Punct::RBrace) || t.is(Punct::RBracket)) && depth-- == 0) return;
         }
     };
-    bool first = true;
+    bool first = true, copied = false; // copied: the item before this one was a pigment identifier
     for (;; first = false) {
         Token t = next();
+        const bool afterCopy = copied;
+        copied = false;
         if (t.is(close)) break;
         if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, open);
         Pigment& p = item.value;
@@ -98,10 +100,13 @@ void Interpreter::parsePigmentBody(const Token& kw, const Token& open, Punct clo
             Value symValue = valueOf(t);
             if (auto* pig = std::get_if<std::shared_ptr<const PigmentItem>>(&symValue)) {
                 item = **pig;
+                copied = true;
                 continue;
             }
         }
-        if (first && startsNumericValue(*this, t)) {
+        // A colour first, or right after a pigment identifier (POV-Ray parses it fresh: the
+        // pigment becomes that plain colour, whatever the identifier's pattern was).
+        if ((first || afterCopy) && startsNumericValue(*this, t)) {
             unget(t);
             p = Pigment{};
             p.kind = Pigment::Kind::Solid;

@@ -19,15 +19,26 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
     Transform transforms;
     bool any = false;
     bool first = true;
+    // POV-Ray reads the camera's type before its modifiers (Parse_Camera): a type keyword
+    // after a modifier is a parse error there, and here; after a camera identifier only
+    // transforms may follow.
+    bool typeAllowed = true, copiedCamera = false;
+    auto typeKeyword = [&](const Token& t, bool allowed) {
+        if (!allowed)
+            error(t, "the camera type '" + spelling(t) + "' must come first in the camera, before its modifiers");
+    };
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
         if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, lb);
+        const bool typeHere = typeAllowed;
+        typeAllowed = false;
         if (first && t.kind == TokenKind::Identifier) {
             Value symValue = valueOf(t);
             auto* c = std::get_if<std::shared_ptr<const Camera>>(&symValue);
             if (!c) error(t, "'" + spelling(t) + "' is " + typeName(symValue) + ", not a camera");
             *cam = **c;
+            copiedCamera = true;
             continue;
         }
         Transform tr;
@@ -37,7 +48,16 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
             continue;
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a camera modifier or '}'");
+        if (copiedCamera) unexpected(t, "a transform or '}' after a camera identifier");
         using P = Camera::Projection;
+        const Keyword type = outsidePigment(t.keyword);
+        const bool isType = t.keyword == kw_spherical || type == kw_perspective || type == kw_orthographic ||
+                            type == kw_fisheye || type == kw_ultra_wide_angle || type == kw_omnimax ||
+                            type == kw_panoramic || type == kw_cylinder;
+        if (isType) {
+            typeKeyword(t, typeHere);
+            typeAllowed = true; // several in a row are taken, the last one counting
+        }
         if (t.keyword == kw_spherical) { // a pattern word elsewhere
             cam->projection = P::Spherical;
             any = true;
@@ -282,10 +302,15 @@ void Interpreter::parseGlobalSettings(const Token& kw) {
             break;
         }
         case kw_max_trace_level: {
+            // POV-Ray truncates to a whole number, takes anything under 1 as 1 and caps it at
+            // 256 with a warning.
             Token at = lookahead();
             double v = parseFloat();
-            if (v < 1 || v > 256) error(at, "max_trace_level must lie in 1..256");
-            s.maxTraceLevel = static_cast<int>(v);
+            if (!(v <= 256.0)) {
+                warning(at, "the largest max_trace_level is 256; 256 is used");
+                v = 256.0;
+            }
+            s.maxTraceLevel = std::max(1, static_cast<int>(v));
             break;
         }
         case kw_adc_bailout: {

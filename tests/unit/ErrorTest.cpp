@@ -64,7 +64,9 @@ TEST_CASE("type errors, bad indices and out-of-range numbers", "[errors]") {
     CHECK(errorOf("#version 3.7;\n#declare S = \"a\";\nsphere { 0, S }\n").find("test.pov:3:13: error:") == 0);
     CHECK(errorOf("#version 3.7;\n#declare A = array[2];\n#declare B = A[5];\n").find("out of range") !=
           std::string::npos);
-    CHECK(errorOf("#version 3.7;\nglobal_settings { max_trace_level 1000 }\n").find("1..256") != std::string::npos);
+    // POV-Ray caps max_trace_level at 256 (with a warning) and takes anything under 1 as 1.
+    CHECK(parseText("#version 3.7;\nglobal_settings { max_trace_level 1000 }\n").scene.settings.maxTraceLevel == 256);
+    CHECK(parseText("#version 3.7;\nglobal_settings { max_trace_level -3 }\n").scene.settings.maxTraceLevel == 1);
     CHECK(errorOf("#version 3.7;\n#error \"stop here\"\n").find("test.pov:2:1: error: #error: stop here") == 0);
 }
 

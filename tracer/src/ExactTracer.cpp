@@ -417,7 +417,7 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
                 return Rgb::Zero();
             }
             if (hl > 0.0) {
-                double c = h.dot(normal) / hl, s = 1.0 / finish.roughness;
+                double c = h.dot(normal) / hl, s = finish.roughness != 0.0 ? 1.0 / finish.roughness : 0.0;
                 double v = c > 0.0 ? power(c, s) : 0.0;
                 highlight += c > 0.0 ? finish.specular * v : 0.0;
                 if (u) {
