@@ -73,10 +73,11 @@ ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry)
 
 InteriorStack ExactTracer::containing(const Vec3& origin) const {
     InteriorStack stack;
-    for (const Primitive* p : geometry_.withInterior()) {
+    std::vector<const Primitive*> held;
+    geometry_.boxesHolding(origin, held);
+    for (const Primitive* p : held) {
         // An inverted shape's box is not kept (its own box is what POV-Ray tests): left out.
         if (p->inverted) continue;
-        if (!((p->bounds.min.array() <= origin.array()).all() && (origin.array() <= p->bounds.max.array()).all())) continue;
         if (p->inside(origin) && !stack.contains(p->interior)) stack.push(p->interior);
     }
     return stack;

@@ -176,6 +176,17 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
             progress.step();
             return;
         }
+        // The interiors camera rays start in, worked out again only where the origin moves
+        // (never for a camera with one eye point).
+        Vec3 lastOrigin = Vec3::Constant(NAN);
+        exact::InteriorStack lastStart;
+        auto startOf = [&](const Vec3& origin) -> const exact::InteriorStack& {
+            if (!(origin == lastOrigin)) {
+                lastOrigin = origin;
+                lastStart = tracer.containing(origin);
+            }
+            return lastStart;
+        };
         if (!pencilMode) {
             for (int py = ya; py < yb; ++py)
                 for (int px = xa; px < xb; ++px) {
@@ -185,7 +196,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
                         continue;
                     }
                     ++ctx.rays.camera;
-                    store(px, py, tracer.trace(ray, 1.0, 0, tracer.containing(ray.origin), false, ctx.rays, ctx.scratch),
+                    store(px, py, tracer.trace(ray, 1.0, 0, startOf(ray.origin), false, ctx.rays, ctx.scratch),
                           Rgb::Zero());
                 }
             progress.step();
@@ -222,18 +233,21 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         // The camera rays start inside the objects that hold their origins (one stack per set:
         // a tile whose rays start inside different objects, as an orthographic camera's may
         // across a surface, is traced ray by ray).
-        const exact::InteriorStack start = rays.empty() ? exact::InteriorStack{} : tracer.containing(rays[0].ray.origin);
+        const exact::InteriorStack start = rays.empty() ? exact::InteriorStack{} : startOf(rays[0].ray.origin);
         bool oneStart = true;
-        if (!geometry.withInterior().empty())
-            for (const pencils::PencilRay& r : rays) {
-                const exact::InteriorStack s = tracer.containing(r.ray.origin);
-                oneStart = oneStart && s.size == start.size && std::equal(s.items.begin(), s.items.begin() + s.size, start.items.begin());
+        for (const pencils::PencilRay& r : rays) {
+            if (r.ray.origin == rays[0].ray.origin) continue; // one eye point: the same start
+            const exact::InteriorStack& s = startOf(r.ray.origin);
+            if (s.size != start.size || !std::equal(s.items.begin(), s.items.begin() + s.size, start.items.begin())) {
+                oneStart = false;
+                break;
             }
+        }
         if (oneStart) {
             pencilTracer.trace(rays, 0, start, false, nullptr, true, colour.data(), error.data(), ctx);
         } else {
             for (const pencils::PencilRay& r : rays) {
-                colour[r.slot] = tracer.trace(r.ray, 1.0, 0, tracer.containing(r.ray.origin), false, ctx.rays, ctx.scratch);
+                colour[r.slot] = tracer.trace(r.ray, 1.0, 0, startOf(r.ray.origin), false, ctx.rays, ctx.scratch);
                 error[r.slot] = Rgb::Zero();
                 fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
             }
@@ -247,7 +261,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
             // The bounds of a pixel's approximations add up; over the tolerance, trace it exactly.
             // (Below the encoding's steepest slope no value needs the per-channel test.)
             if (!((budget.surelyWithin(e.maxCoeff()) && c.isFinite().all() && e.isFinite().all()) || budget.within(c, e))) {
-                c = tracer.trace(r.ray, 1.0, 0, tracer.containing(r.ray.origin), false, ctx.rays, ctx.scratch);
+                c = tracer.trace(r.ray, 1.0, 0, startOf(r.ray.origin), false, ctx.rays, ctx.scratch);
                 e = Rgb::Zero();
                 fb.pencils[static_cast<std::size_t>(r.py) * fb.width + r.px] = 0;
                 ++ctx.stats.retracedPixels;

@@ -260,6 +260,29 @@ void SceneGeometry::containingBall(Primitive& p) {
         }
 }
 
+void SceneGeometry::boxesHolding(const Vec3& point, std::vector<const Primitive*>& out) const {
+    out.clear();
+    auto holds = [&](const Aabb& b) { return (b.min.array() <= point.array()).all() && (point.array() <= b.max.array()).all(); };
+    for (const Primitive* p : unbounded_)
+        if (p->interior && holds(p->bounds)) out.push_back(p);
+    if (!nodes_.empty()) {
+        std::vector<int> stack{0};
+        while (!stack.empty()) {
+            const Node& n = nodes_[stack.back()];
+            stack.pop_back();
+            if (!holds(n.box)) continue;
+            if (n.left < 0) {
+                for (int i = n.first; i < n.first + n.count; ++i)
+                    if (ordered_[i]->interior && holds(ordered_[i]->bounds)) out.push_back(ordered_[i]);
+            } else {
+                stack.push_back(n.left);
+                stack.push_back(n.right);
+            }
+        }
+    }
+    std::sort(out.begin(), out.end(), [](const Primitive* a, const Primitive* b) { return a->order < b->order; });
+}
+
 SceneGeometry::SceneGeometry(const Scene& scene) {
     std::vector<const Primitive*> bounded;
     for (const auto& o : scene.objects) {
@@ -267,7 +290,6 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
         const Primitive* p = build(*o, false, ShadowPath{});
         for (std::size_t i = first; i < store_.size(); ++i) store_[i].top = p;
         ++order_;
-        if (p->interior) withInterior_.push_back(p);
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);
     }

@@ -16,9 +16,9 @@ struct RayCounters {
 
 class SceneGeometry {
 public:
-    // The top-level objects that have an interior, in scene order (the camera may start inside
-    // them).
-    const std::vector<const Primitive*>& withInterior() const { return withInterior_; }
+    // The top-level objects with an interior whose box holds `point`, in scene order (those a
+    // camera ray starting there may start inside): a point query of the hierarchy.
+    void boxesHolding(const Vec3& point, std::vector<const Primitive*>& out) const;
     explicit SceneGeometry(const Scene& scene);
 
     // Nearest hit with kMinIsectDepth <= depth < maxDepth (POV-Ray's FindIntersection).
@@ -64,7 +64,6 @@ private:
     struct ShadowPath {
         bool inherited = false, standsAlone = true, heldFlag = false;
     };
-    std::vector<const Primitive*> withInterior_; // top-level objects with an interior, in scene order
     const Primitive* build(const Object& object, bool invert, ShadowPath path);
     static void containingBall(Primitive& p); // sets p.ballCentre, p.ballRadius
     int buildBvh(int first, int count);
