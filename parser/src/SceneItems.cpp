@@ -201,6 +201,12 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
             continue;
         }
         if (t.kind != TokenKind::Keyword) unexpected(t, "a light_source modifier or '}'");
+        if (fromId) { // POV-Ray takes only transforms and a colour after a light identifier
+            switch (outsidePigment(t.keyword)) {
+            case kw_color: case kw_colour: case kw_rgb: case kw_rgbf: case kw_rgbt: case kw_rgbft: case kw_srgb: break;
+            default: unexpected(t, "a transform, a colour or '}' after a light_source identifier");
+            }
+        }
         if (t.is(kw_looks_like)) {
             // One object, moved to where the light is now; it casts no shadows (POV-Ray's
             // Parse_Light_Source). Modifiers after it inside the braces would apply after that
