@@ -68,13 +68,15 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
         if (similarity(T, scale)) {
             p.kind = PrimitiveKind::Sphere;
             p.centre = T.point(s->centre);
-            p.radius = s->radius * scale;
+            // The surface depends on the radius squared only; a negative radius is kept as its
+            // size (for the bounds and the pencil volumes' balls).
+            p.radius = std::abs(s->radius * scale);
             p.bounds = Aabb{p.centre - Vec3::Constant(p.radius * (1 + 1e-9)), p.centre + Vec3::Constant(p.radius * (1 + 1e-9))};
         } else {
             p.kind = PrimitiveKind::Ellipsoid;
             p.centre = s->centre;
-            p.radius = s->radius;
-            p.bounds = transformedBox(s->centre - Vec3::Constant(s->radius), s->centre + Vec3::Constant(s->radius), T);
+            p.radius = std::abs(s->radius);
+            p.bounds = transformedBox(s->centre - Vec3::Constant(p.radius), s->centre + Vec3::Constant(p.radius), T);
         }
     } else if (auto* pl = std::get_if<PlaneShape>(&o.shape)) {
         // n.x = d in object space; in world space through the inverse transpose.
@@ -286,6 +288,16 @@ void SceneGeometry::boxesHolding(const Vec3& point, std::vector<const Primitive*
 SceneGeometry::SceneGeometry(const Scene& scene) {
     std::vector<const Primitive*> bounded;
     for (const auto& o : scene.objects) {
+        // A sphere of negative radius on its own (not in CSG, not made an ellipsoid) is never
+        // met in POV-Ray 3.7: its bounding box comes out inside out and culls every ray,
+        // shadow rays too. Inside CSG or transformed into an ellipsoid it is drawn.
+        if (const auto* s = std::get_if<SphereShape>(&o->shape); s && o->children.empty() && s->radius < 0.0) {
+            double scale;
+            if (similarity(o->transform, scale)) {
+                ++order_;
+                continue;
+            }
+        }
         std::size_t first = store_.size();
         const Primitive* p = build(*o, false, ShadowPath{});
         for (std::size_t i = first; i < store_.size(); ++i) store_[i].top = p;
