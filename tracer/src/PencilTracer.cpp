@@ -500,7 +500,9 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
 
     // A bounded surface: nothing else may lie in the cone before its far side.
     bool proven = false;
-    if (!surface.bounds.infinite()) {
+    // (Not for an object tested only where rays meet its box: a ray that does gets all of its
+    // hits, beyond the box too, so the ball around the box holds none of them for sure.)
+    if (!surface.bounds.infinite() && !surface.boxBounded) {
         const Vec3& c = surface.ballCentre; // a ball holding the surface: every hit lies in it
         const double r = surface.ballRadius;
         double far = (c - cone.apex).dot(cone.axis) + r - cone.setBack;

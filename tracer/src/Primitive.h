@@ -67,6 +67,13 @@ struct Primitive {
     bool noShadowHit = false; // hits on it are ignored by shadow rays: the object POV-Ray's bounding
                               // hierarchy holds it in (a split union's children stand alone) has no_shadow
     bool opaque = true; // no filter or transmit anywhere in its texture
+    // The region inside (for CSG and clipping) reaches beyond `bounds` (a disc's half-space, an
+    // open cone's infinite one), so a CSG node or clipped object built on it can have hits
+    // outside its own narrowed box; POV-Ray's bounding hierarchy never tests a ray that
+    // misses that box, so such a top-level object is tested only for rays meeting it (cullByBox,
+    // applied through boxBounded).
+    bool insideLeaks = false;
+    bool cullByBox = false;
     const Texture* texture = nullptr;
     const Texture* insideTexture = nullptr; // interior_texture: for rays that meet the surface from inside
     const Interior* interior = nullptr;

@@ -171,13 +171,16 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
             first = false;
         }
         p.bounds = b;
-        for (const Primitive* c : p.children)
+        for (const Primitive* c : p.children) {
             if (!c->opaque) p.opaque = false;
+            if (c->insideLeaks) p.insideLeaks = p.cullByBox = true;
+        }
     }
     for (const auto& clip : o.clippedBy) {
         const Primitive* c = build(*clip, false, ShadowPath{});
         p.clips.push_back(c);
         if (!c->inverted) p.bounds = intersectBoxes(p.bounds, c->bounds);
+        if (c->insideLeaks && !c->inverted) p.insideLeaks = p.cullByBox = true;
     }
     if (!o.boundedBy.empty()) {
         // The bounding objects' box (the non-inverted ones'), taken as the object's own where it
@@ -197,6 +200,8 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
             p.boxBounded = true;
         }
     }
+    if (p.kind == PrimitiveKind::Disc || ((p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Cylinder) && !p.closed))
+        p.insideLeaks = true;
     if (p.inverted && p.kind != PrimitiveKind::Union && p.kind != PrimitiveKind::Merge &&
         p.kind != PrimitiveKind::Intersection)
         p.bounds = Aabb{}; // an inverted primitive's surface is bounded, but keep culling conservative
@@ -300,7 +305,11 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
         }
         std::size_t first = store_.size();
         const Primitive* p = build(*o, false, ShadowPath{});
-        for (std::size_t i = first; i < store_.size(); ++i) store_[i].top = p;
+        for (std::size_t i = first; i < store_.size(); ++i) {
+            store_[i].top = p;
+            // Tested only for rays that meet its box, as bounded_by's box is (Primitive::intersect).
+            if (&store_[i] == p && p->cullByBox) store_[i].boxBounded = true;
+        }
         ++order_;
         if (p->bounds.infinite()) unbounded_.push_back(p);
         else bounded.push_back(p);
