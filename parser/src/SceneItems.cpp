@@ -189,6 +189,7 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
         accept(Punct::Comma);
         l.colour = parseColour().rgb();
     }
+    bool cylinderLight = false; // the last type keyword was `cylinder` (not supported)
     for (;;) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
@@ -252,6 +253,7 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
         // makes a fill light, which a later `spotlight` turns back into a spotlight (casting
         // shadows again, its cone reset to the defaults); a fill light has no spot cone.
         case kw_spotlight:
+            cylinderLight = false;
             l.spotlight = true;
             l.shadowless = false;
             l.radius = LightSource{}.radius;
@@ -260,25 +262,27 @@ std::shared_ptr<const LightItem> Interpreter::parseLight(const Token& kw) {
             break;
         case kw_parallel: l.parallel = true; break;
         case kw_shadowless:
+            cylinderLight = false;
             l.shadowless = true;
             l.spotlight = false;
             break;
         case kw_point_at:
-            if (!l.spotlight && !l.parallel) error(t, "'point_at' cannot be used with a standard light source (only after spotlight or parallel)");
+            if (!l.spotlight && !l.parallel && !cylinderLight) error(t, "'point_at' cannot be used with a standard light source (only after spotlight or parallel)");
             l.pointAt = parseVector3();
             break;
         case kw_radius:
         case kw_falloff:
         case kw_tightness: {
-            if (!l.spotlight) error(t, "'" + spelling(t) + "' cannot be used with a standard light source (only after spotlight)");
+            if (!l.spotlight && !cylinderLight) error(t, "'" + spelling(t) + "' cannot be used with a standard light source (only after spotlight)");
             const double v = parseFloat();
             (t.is(kw_radius) ? l.radius : t.is(kw_falloff) ? l.falloff : l.tightness) = v;
             break;
         }
         case kw_fade_distance: l.fadeDistance = parseFloat(); break;
         case kw_fade_power: l.fadePower = parseFloat(); break;
-        case kw_cylinder: {
+        case kw_cylinder: { // a light type with an axis, like spotlight (then reported as unsupported)
             item->unsupported.push_back(Unsupported{"cylinder light_source", locationOf(t)});
+            cylinderLight = true;
             break;
         }
         case kw_unsupported:
