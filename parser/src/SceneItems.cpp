@@ -23,10 +23,6 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
     // after a modifier is a parse error there, and here; after a camera identifier only
     // transforms may follow.
     bool typeAllowed = true, copiedCamera = false;
-    auto typeKeyword = [&](const Token& t, bool allowed) {
-        if (!allowed)
-            error(t, "the camera type '" + spelling(t) + "' must come first in the camera, before its modifiers");
-    };
     for (;; first = false) {
         Token t = next();
         if (t.is(Punct::RBrace)) break;
@@ -55,7 +51,7 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
                             type == kw_fisheye || type == kw_ultra_wide_angle || type == kw_omnimax ||
                             type == kw_panoramic || type == kw_cylinder;
         if (isType) {
-            typeKeyword(t, typeHere);
+            if (!typeHere) error(t, "the camera type '" + spelling(t) + "' must come first in the camera, before its modifiers");
             typeAllowed = true; // several in a row are taken, the last one counting
         }
         if (t.keyword == kw_spherical) { // a pattern word elsewhere

@@ -71,9 +71,8 @@ ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry)
     for (const LightSource& light : scene.lights) spotCones_.push_back(light.spotlight ? spotCosines(light) : SpotCosines{});
 }
 
-InteriorStack ExactTracer::containing(const Vec3& origin) const {
+InteriorStack ExactTracer::containing(const Vec3& origin, std::vector<const Primitive*>& held) const {
     InteriorStack stack;
-    std::vector<const Primitive*> held;
     geometry_.boxesHolding(origin, held);
     for (const Primitive* p : held) {
         // An inverted shape's box is not kept (its own box is what POV-Ray tests): left out.

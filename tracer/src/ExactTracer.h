@@ -114,7 +114,8 @@ public:
     // The interiors a camera ray starting at `origin` is inside (POV-Ray's
     // InitRayContainerState): every top-level object with an interior whose box and inside
     // test hold the point, in scene order. Empty in most scenes, at the cost of one test.
-    InteriorStack containing(const Vec3& origin) const;
+    // `held`: scratch space (the objects whose boxes hold the point).
+    InteriorStack containing(const Vec3& origin, std::vector<const Primitive*>& held) const;
 
     // POV-Ray's TraceRay: black past max_trace_level or below adc_bailout.
     Rgb trace(const Ray& ray, double weight, int level, const InteriorStack& interiors, bool continued,

@@ -74,7 +74,7 @@ bool departs(const Primitive& p, ConstRaySet rays) {
 // plane once, at the depth Primitive::intersect computes (the same expression), and a sphere
 // within its chord. Margins keep the answer on the safe side.
 bool raysMiss(const Primitive& p, ConstRaySet rays, const RayCone& reach) {
-    if (!p.unrestricted() || p.inverted) return false;
+    if (!p.unrestricted() || p.inverted) return false; // (a plane, or a plain sphere below)
     auto depthIn = [&](const Ray& r) -> double { // the depth at which the ray leaves the truncated cone
         const double along = r.direction.dot(reach.axis);
         if (!(along > 0.1)) return INFINITY;
@@ -84,8 +84,8 @@ bool raysMiss(const Primitive& p, ConstRaySet rays, const RayCone& reach) {
     if (p.kind == PrimitiveKind::Plane) {
         for (const PencilRay& r : rays) {
             const double far = depthIn(r.ray);
-            const double nd = p.normal.dot(r.ray.direction);
-            const double t = -(p.normal.dot(r.ray.origin) + p.planeD) / nd;
+            double nd;
+            const double t = exact::planeDepth(p, r.ray, nd);
             if (std::abs(nd) < exact::kEpsilon) continue; // parallel: Primitive::intersect finds no hit
             if (!(t < -1e-9 * (1.0 + std::abs(t)) || t > far)) return false;
         }
@@ -522,8 +522,8 @@ bool PencilTracer::shadeOn(const Primitive& surface, const RayCone& cone, RaySet
         double farthest = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             const Ray& r = rays[i].ray;
-            double nd = surface.normal.dot(r.direction);
-            double t = -(surface.normal.dot(r.origin) + surface.planeD) / nd;
+            double nd;
+            const double t = exact::planeDepth(surface, r, nd);
             if (!(std::abs(nd) >= exact::kEpsilon && t >= exact::kDepthTolerance && t <= exact::kMaxDistance &&
                   t >= exact::kMinIsectDepth))
                 return false;

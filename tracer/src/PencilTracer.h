@@ -17,6 +17,7 @@
 #include "pencil/tracer/Render.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -95,6 +96,11 @@ struct PencilContext {
     exact::RayCounters rays;
     PencilStats stats;
     std::vector<exact::Hit> scratch;
+    // The interiors the camera rays last started in, and their origin: worked out again only
+    // where the origin moves (once per thread for a camera with one eye point).
+    Vec3 startOrigin = Vec3::Constant(NAN);
+    InteriorStack start;
+    std::vector<const Primitive*> startHeld; // scratch for ExactTracer::containing
     std::vector<std::unique_ptr<PencilFrame>> frames;
     std::size_t depth = 0;
     PencilFrame& frame() {

@@ -89,8 +89,7 @@ bool mayMeetObject(const Volume& v, const Aabb& volumeBounds, const Primitive& p
     if (!volumeBounds.overlaps(p.bounds) || !v.mayMeetBall(p.ballCentre, p.ballRadius)) return false;
     if (p.kind == exact::PrimitiveKind::Intersection)
         for (const Primitive* c : p.children)
-            if (c->kind == exact::PrimitiveKind::Sphere && c->unrestricted() && !c->inverted &&
-                !v.mayMeetBall(c->centre, c->radius * (1 + 1e-9)))
+            if (c->plainSphere() && !v.mayMeetBall(c->centre, c->radius * (1 + 1e-9)))
                 return false;
     return true;
 }

@@ -346,9 +346,9 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
         return;
     }
     case PrimitiveKind::Plane: {
-        double nd = normal.dot(ray.direction);
+        double nd;
+        const double t = planeDepth(*this, ray, nd);
         if (std::abs(nd) < kEpsilon) return;
-        double t = -(normal.dot(ray.origin) + planeD) / nd;
         if (t >= kDepthTolerance && t <= kMaxDistance) push(*this, out, t, ray.origin + t * ray.direction, 0);
         return;
     }

@@ -104,6 +104,8 @@ struct Primitive {
     bool boxBounded = false; // bounded_by on a top-level object: only rays meeting `bounds` test it
     // Neither clipped nor bounded: its hits are all of its surface's.
     bool unrestricted() const { return clips.empty() && boundedBy.empty() && !boxBounded; }
+    // A sphere whose surface is all of it: neither clipped, bounded nor inverted.
+    bool plainSphere() const { return kind == PrimitiveKind::Sphere && unrestricted() && !inverted; }
     Aabb bounds;
     // A ball holding every point of the surface, for the pencil volumes' tests (exact for
     // balls): the sphere itself, the lens two spheres of an intersection bound (much tighter
@@ -117,5 +119,13 @@ struct Primitive {
     // The geometric normal at a hit, before the inverse flag and before facing the ray.
     Vec3 normalAt(const Hit& hit) const;
 };
+
+// A plane's depth along a ray, -(n.o + d) / (n.d), and n.d (POV-Ray's Plane::Intersect, which
+// finds no hit where |n.d| < kEpsilon): the one expression every caller uses, so that a depth
+// worked out for a proof is the intersection routine's to the bit.
+inline double planeDepth(const Primitive& p, const Ray& ray, double& nd) {
+    nd = p.normal.dot(ray.direction);
+    return -(p.normal.dot(ray.origin) + p.planeD) / nd;
+}
 
 } // namespace pencil::exact

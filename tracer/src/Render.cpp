@@ -176,16 +176,13 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
             progress.step();
             return;
         }
-        // The interiors camera rays start in, worked out again only where the origin moves
-        // (never for a camera with one eye point).
-        Vec3 lastOrigin = Vec3::Constant(NAN);
-        exact::InteriorStack lastStart;
+        // The interiors camera rays start in (PencilContext::start).
         auto startOf = [&](const Vec3& origin) -> const exact::InteriorStack& {
-            if (!(origin == lastOrigin)) {
-                lastOrigin = origin;
-                lastStart = tracer.containing(origin);
+            if (!(origin == ctx.startOrigin)) {
+                ctx.startOrigin = origin;
+                ctx.start = tracer.containing(origin, ctx.startHeld);
             }
-            return lastStart;
+            return ctx.start;
         };
         if (!pencilMode) {
             for (int py = ya; py < yb; ++py)

@@ -238,7 +238,7 @@ void lensBall(const Vec3& c1, double r1, const Vec3& c2, double r2, Vec3& centre
 } // namespace
 
 void SceneGeometry::containingBall(Primitive& p) {
-    if (p.kind == PrimitiveKind::Sphere && p.unrestricted() && !p.inverted) {
+    if (p.plainSphere()) {
         p.ballCentre = p.centre;
         p.ballRadius = p.radius * (1 + 1e-9);
         return;
@@ -254,8 +254,7 @@ void SceneGeometry::containingBall(Primitive& p) {
         for (std::size_t j = i + 1; j < p.children.size(); ++j) {
             const Primitive& a = *p.children[i];
             const Primitive& b = *p.children[j];
-            auto plain = [](const Primitive& s) { return s.kind == PrimitiveKind::Sphere && s.unrestricted() && !s.inverted; };
-            if (!plain(a) || !plain(b)) continue;
+            if (!a.plainSphere() || !b.plainSphere()) continue;
             Vec3 c;
             double r;
             lensBall(a.centre, a.radius, b.centre, b.radius, c, r);
@@ -273,17 +272,18 @@ void SceneGeometry::boxesHolding(const Vec3& point, std::vector<const Primitive*
     for (const Primitive* p : unbounded_)
         if (p->interior && holds(p->bounds)) out.push_back(p);
     if (!nodes_.empty()) {
-        std::vector<int> stack{0};
-        while (!stack.empty()) {
-            const Node& n = nodes_[stack.back()];
-            stack.pop_back();
+        int stack[128]; // as traverse's: the median-split hierarchy is far shallower
+        int top = 0;
+        stack[top++] = 0;
+        while (top > 0) {
+            const Node& n = nodes_[stack[--top]];
             if (!holds(n.box)) continue;
             if (n.left < 0) {
                 for (int i = n.first; i < n.first + n.count; ++i)
                     if (ordered_[i]->interior && holds(ordered_[i]->bounds)) out.push_back(ordered_[i]);
-            } else {
-                stack.push_back(n.left);
-                stack.push_back(n.right);
+            } else if (top + 2 <= 128) {
+                stack[top++] = n.left;
+                stack[top++] = n.right;
             }
         }
     }
