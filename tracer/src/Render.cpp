@@ -270,13 +270,16 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
     auto t2 = Clock::now();
 
     // How the working values map to linear light for the image file (POV-Ray's gamma modes);
-    // an error bound e around v maps to the larger of its two sides.
+    // an error bound e around v maps to the larger of its two sides. The map is increasing
+    // (negative values pass unchanged), so [v - e, v + e] maps onto [map(v - e), map(v + e)]:
+    // the lower side reaches below zero where the value can (a light of negative colour), and
+    // the EXR keeps negative values.
     if (!fb.noGamma && std::abs(gamma - 1.0) > 1e-12)
         for (std::size_t i = 0; i < fb.rgb.size(); ++i) {
             double v = fb.rgb[i], e = fb.error[i];
             auto map = [gamma](double x) { return x > 0 ? std::pow(x, gamma) : x; };
             double at = map(v);
-            if (e > 0) fb.error[i] = static_cast<float>(std::max(map(v + e) - at, at - map(std::max(v - e, 0.0))) * (1 + 1e-6));
+            if (e > 0) fb.error[i] = static_cast<float>(std::max(map(v + e) - at, at - map(v - e)) * (1 + 1e-6));
             fb.rgb[i] = static_cast<float>(at);
         }
 
