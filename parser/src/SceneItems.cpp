@@ -131,7 +131,9 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         double dl = cam->direction.norm(), ul = cam->up.norm(), rl = cam->right.norm();
         double handed = cam->up.cross(cam->direction).dot(cam->right);
         Vec3 d = *lookAt - cam->position;
-        if (d.norm() == 0.0) error(kw, "camera look_at equals its location");
+        // POV-Ray 3.7 refuses a look_at within 1e-5 of the location (squared length under its
+        // EPSILON, 1e-10), where the direction could not be normalised reliably.
+        if (!(d.squaredNorm() >= 1e-10)) error(kw, "camera location and look_at must be different (they are closer than 1e-5)");
         d.normalize();
         Vec3 r = cam->sky.cross(d);
         if (r.norm() < 1e-10) {
