@@ -1,6 +1,9 @@
 #include "pencil/tracer/Quadric.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+
+#include <cmath>
 
 namespace pencil {
 
@@ -28,6 +31,30 @@ Quadric Quadric::plane(const Vec3& normal, double distance) {
     q.b = normal / (2.0 * len);
     q.c = -distance;
     return q;
+}
+
+bool Quadric::insideBox(double epsilon, Vec3& lo, Vec3& hi) const {
+    // With A positive definite, F(x) = (x - x0)^T A (x - x0) + c0, x0 = -A^-1 b, c0 = c - b^T A^-1 b,
+    // so the inside is the ellipsoid (x - x0)^T A (x - x0) < rho = epsilon - c0, whose extent
+    // along axis k is sqrt(rho (A^-1)_kk) (the largest y_k with y^T A y <= rho). A poorly
+    // conditioned A (a long thin ellipsoid, nearly a cylinder) keeps no box: the rounding of
+    // A^-1 would not be bounded by the margin.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(A, Eigen::EigenvaluesOnly);
+    if (eigen.info() != Eigen::Success) return false;
+    const Vec3 lambda = eigen.eigenvalues(); // ascending
+    if (!(lambda[0] > 0.0) || !(lambda[2] / lambda[0] < 1e10)) return false;
+    const Eigen::Matrix3d inv = A.inverse();
+    const Vec3 x0 = -(inv * b);
+    const double rho = epsilon - (c + b.dot(x0));
+    if (!(rho > 0.0) || !std::isfinite(rho)) return false;
+    // Margins far above the rounding of the inverse and of the hits' coordinates.
+    const double size = x0.cwiseAbs().maxCoeff();
+    for (int k = 0; k < 3; ++k) {
+        const double half = std::sqrt(rho * (1.0 + 1e-6) * std::max(inv(k, k), 0.0)) * (1.0 + 1e-6) + 1e-9 * (1.0 + size);
+        lo[k] = x0[k] - half;
+        hi[k] = x0[k] + half;
+    }
+    return lo.allFinite() && hi.allFinite();
 }
 
 Quadric Quadric::transformed(const Transform& t) const {

@@ -202,6 +202,13 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
     }
     if (p.kind == PrimitiveKind::Disc || ((p.kind == PrimitiveKind::Cone || p.kind == PrimitiveKind::Cylinder) && !p.closed))
         p.insideLeaks = true;
+    // A quadric whose inside is an ellipsoid gets its box (POV-Ray's own box is unbounded for
+    // rotated ones; a box that holds the whole inside culls no hit, so the image is the same),
+    // after the bounded_by choice above, which compares with POV-Ray's box.
+    if (p.kind == PrimitiveKind::Quadric && !p.boxBounded) {
+        Aabb box;
+        if (p.quadric.insideBox(kEpsilon, box.min, box.max)) p.bounds = intersectBoxes(p.bounds, box);
+    }
     if (p.inverted && p.kind != PrimitiveKind::Union && p.kind != PrimitiveKind::Merge &&
         p.kind != PrimitiveKind::Intersection)
         p.bounds = Aabb{}; // an inverted primitive's surface is bounded, but keep culling conservative

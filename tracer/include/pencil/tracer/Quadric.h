@@ -22,6 +22,10 @@ struct Quadric {
     // The same surface after x = M y + t (substitute y = M^-1 (x - t)).
     Quadric transformed(const Transform& t) const;
 
+    // The box holding the inside {F < epsilon} (and so the surface) where that is a bounded
+    // solid, an ellipsoid (A positive definite, well conditioned); else nothing.
+    bool insideBox(double epsilon, Vec3& lo, Vec3& hi) const;
+
     double value(const Vec3& x) const { return x.dot(A * x) + 2.0 * b.dot(x) + c; }
     Vec3 gradient(const Vec3& x) const { return 2.0 * (A * x + b); }
 };
