@@ -252,6 +252,14 @@ private:
     std::set<std::string> warningsShown_;
     int macroDepth_ = 0;
     int nesting_ = 0;
+    // Where a directive's own expression (the condition of #if, #elseif, #while, the value of
+    // #switch or #case) is being parsed: the frame count and that frame's block count then.
+    // A directive met by lookahead right after it, in that frame and block, belongs to the block
+    // the directive is about to open (or to its skipped branch) and must not run yet.
+    struct HeaderScope {
+        std::size_t frames = 0, blocks = 0;
+    } header_;
+    struct HeaderGuard;
     bool debugLineOpen_ = false; // #debug text without a final newline: messages start a new line
     void endDebugLine() {
         if (debugLineOpen_) *messages_ << '\n';

@@ -114,7 +114,8 @@ const Token& Interpreter::lookahead() {
             return rawAt(0);
         }
         const Token& t = f.toks[f.pos];
-        if (t.kind == TokenKind::Directive && isSafeInLookahead(t)) {
+        const bool afterHeader = header_.frames == frames_.size() && header_.blocks == f.blocks.size();
+        if (t.kind == TokenKind::Directive && !afterHeader && isSafeInLookahead(t)) {
             Token d = t;
             ++f.pos;
             runDirective(d);
@@ -247,7 +248,20 @@ void Interpreter::runDirective(const Token& d) {
         error(d, "the directive '#" + spelling(d) + "' is not supported");
 }
 
+// Marks the parse of a directive's own expression for the span of a scope (HeaderScope).
+struct Interpreter::HeaderGuard {
+    Interpreter& in;
+    HeaderScope saved;
+    explicit HeaderGuard(Interpreter& i) : in(i), saved(i.header_) {
+        in.header_ = HeaderScope{in.frames_.size(), in.frames_.back().blocks.size()};
+    }
+    ~HeaderGuard() { in.header_ = saved; }
+    HeaderGuard(const HeaderGuard&) = delete;
+    HeaderGuard& operator=(const HeaderGuard&) = delete;
+};
+
 bool Interpreter::parseCondition(const Token& d) {
+    HeaderGuard header(*this);
     Token at = lookahead();
     Numeric n = parseExpression(); // conditions are parenthesised: the full grammar applies
     if (!n.isFloat()) error(at, "the condition of #" + spelling(d) + " must be a float");
@@ -400,7 +414,10 @@ void Interpreter::directiveFor(const Token& d) {
 
 void Interpreter::directiveSwitch(const Token& d) {
     Token at = lookahead();
-    Numeric sv = parseExpression();
+    Numeric sv = [&] {
+        HeaderGuard header(*this);
+        return parseExpression();
+    }();
     if (!sv.isFloat()) error(at, "the value of #switch must be a float");
     double value = sv.v[0];
     for (;;) {
@@ -411,7 +428,10 @@ void Interpreter::directiveSwitch(const Token& d) {
             match = true;
         } else if (stop.keyword == kw_case) {
             Token cat = lookahead();
-            Numeric cv = parseExpression();
+            Numeric cv = [&] {
+                HeaderGuard header(*this);
+                return parseExpression();
+            }();
             if (!cv.isFloat()) error(cat, "the value of #case must be a float");
             double c = cv.v[0];
             match = std::abs(c - value) < 1e-10;
