@@ -14,6 +14,9 @@ int assembleCommand(std::vector<std::string> args) {
     bool quiet = takeFlag(args, "--quiet");
     if (args.size() < 2) throw UsageError{"usage: pencil assemble OUT.png|OUT.exr PART... (parts from --region renders)"};
     std::string output = args[0];
+    std::vector<NamedPath> parts;
+    for (std::size_t i = 1; i < args.size(); ++i) parts.push_back({args[i], "part " + std::to_string(i)});
+    checkOutputs(parts, {{output, "the assembled image"}});
     LinearImage sum;
     std::vector<float> error;
     for (std::size_t i = 1; i < args.size(); ++i) {

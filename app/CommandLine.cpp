@@ -1,8 +1,14 @@
 #include "CommandLine.h"
 
+#include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <filesystem>
+#include <limits>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace pencil::app {
 
@@ -42,6 +48,9 @@ int parseSize(const std::string& s, const std::string& option, int maxValue) {
 }
 
 std::pair<int, int> sceneHeaderSize(const std::string& scenePath) {
+    std::error_code ec;
+    if (std::filesystem::exists(scenePath, ec) && !std::filesystem::is_regular_file(scenePath, ec))
+        throw UsageError{"the scene '" + scenePath + "' is not a regular file"};
     std::ifstream in(scenePath);
     if (!in) throw UsageError{"cannot read the scene '" + scenePath + "'"};
     std::ostringstream text;
@@ -50,11 +59,38 @@ std::pair<int, int> sceneHeaderSize(const std::string& scenePath) {
     return {w.value_or(320), h.value_or(240)};
 }
 
+void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    // The same file however spelled: the canonical form of what exists of the path.
+    auto key = [&](const std::string& p) { return fs::weakly_canonical(fs::absolute(p, ec), ec).string(); };
+    std::vector<std::pair<std::string, const NamedPath*>> seen;
+    for (const NamedPath& in : inputs) seen.emplace_back(key(in.path), &in);
+    for (const NamedPath& out : outputs) {
+        if (out.path.empty()) continue;
+        const fs::path dir = fs::absolute(out.path, ec).parent_path();
+        if (!fs::is_directory(dir, ec)) throw UsageError{"the folder of " + out.role + " '" + out.path + "' does not exist"};
+        if (fs::is_directory(out.path, ec)) throw UsageError{out.role + " '" + out.path + "' is a folder"};
+        if (::access(dir.c_str(), W_OK) != 0) throw UsageError{"the folder of " + out.role + " '" + out.path + "' is not writable"};
+        const std::string k = key(out.path);
+        for (const auto& [other, named] : seen)
+            if (other == k)
+                throw UsageError{out.role + " '" + out.path + "' is the same file as " + named->role + " '" + named->path + "'"};
+        seen.emplace_back(k, &out);
+    }
+}
+
 namespace {
 std::uint64_t parseCount(const std::string& s, const std::string& option) {
+    // strtoull would read "-1" as its largest value and saturate silently: digits only, and
+    // no overflow.
     char* end = nullptr;
+    errno = 0;
     unsigned long long v = std::strtoull(s.c_str(), &end, 10);
-    if (s.empty() || *end || v == 0) throw UsageError{"option " + option + " needs a positive integer, got '" + s + "'"};
+    const bool digits = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+    if (!digits || *end || v == 0 || errno == ERANGE)
+        throw UsageError{"option " + option + " needs a positive integer (at most " +
+                         std::to_string(std::numeric_limits<unsigned long long>::max()) + "), got '" + s + "'"};
     return v;
 }
 

@@ -24,6 +24,14 @@ bool takeFlag(std::vector<std::string>& args, const std::string& name);
 // An integer option value from 1 to maxValue (image sizes, threads, bits).
 int parseSize(const std::string& value, const std::string& option, int maxValue);
 
+// Refuses, before any work, outputs that would fail or destroy an input: an output in a
+// folder that does not exist, one that is a folder, and two named paths that are the same file
+// (an output over an input, or two outputs over each other). Each entry: the path and what it is
+// ("the scene", "--stats-json").
+struct NamedPath {
+    std::string path, role;
+};
+void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
 // The image size a scene's header comment asks for ("// -w320 -h240"), else 320x240.
 std::pair<int, int> sceneHeaderSize(const std::string& scenePath);
 

@@ -44,6 +44,8 @@ int compareCommand(std::vector<std::string> args) {
     }
     if (files.size() != 2) throw UsageError{kCompareUsage};
 
+    checkOutputs({{files[0], "the image compared"}, {files[1], "the reference"}},
+                 {{report.value_or(""), "--report"}, {heatmap.value_or(""), "--heatmap"}});
     ComparisonNames names{files[0], files[1], ""};
     try {
         LinearImage ours = readImage(files[0]);

@@ -38,6 +38,7 @@ int referenceCommand(std::vector<std::string> args) {
         throw UsageError{"usage: pencil reference SCENE -o REF.png [-W W] [-H H] [--bits 8|16] [--linear] "
                          "[-I DIR] [-D NAME=VALUE] [--no-cache] [--cache-dir DIR]"};
     if (ref.bits != 8 && ref.bits != 16) throw UsageError{"--bits must be 8 or 16"};
+    checkOutputs({{scene, "the scene"}}, {{output, "the reference"}});
 
     // The files the scene reads decide the cache key; pencil's own parser knows them. A scene
     // with features pencil does not parse still gets a reference, keyed by the scene alone.

@@ -5,6 +5,7 @@
 #include "CommandLine.h"
 #include "ErrorMap.h"
 
+#include "pencil/compare/AtomicFile.h"
 #include "pencil/compare/ColourEncoding.h"
 #include "pencil/compare/ImageIO.h"
 #include "pencil/parser/Parser.h"
@@ -42,8 +43,7 @@ struct FrameOutput {
 
 void writeStatsJson(const std::string& path, const RenderStats& s, double parseSeconds, double writeSeconds, int w,
                     int h) {
-    std::ofstream out(path);
-    if (!out) throw UsageError{"cannot write the statistics file '" + path + "'"};
+    std::ostringstream out; // written whole, atomically: never a partial file
     const SceneFeatures& f = s.features;
     out << "{\"features\": {\"objects\": " << f.objects << ", \"surfaces\": " << f.surfaces
         << ", \"csg\": " << f.csgObjects << ", \"transparent\": " << f.transparentSurfaces
@@ -72,6 +72,11 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
         << " \"width\": " << w << ", \"height\": " << h << ",\n"
         << " \"seconds\": {\"parse\": " << parseSeconds << ", \"setup\": " << s.setupSeconds
         << ", \"trace\": " << s.traceSeconds << ", \"write\": " << writeSeconds << "}}\n";
+    try {
+        writeTextFileAtomically(path, out.str());
+    } catch (const std::exception& e) {
+        throw UsageError{"cannot write the statistics file '" + path + "': " + e.what()};
+    }
 }
 
 } // namespace
@@ -86,9 +91,10 @@ int regionBound(const std::string& v, int size, bool end) {
     double d = std::strtod(v.c_str(), &e);
     if (*e || !std::isfinite(d) || d < 0) throw UsageError{"bad region bound '" + v + "'"};
     const bool fraction = v.find('.') != std::string::npos && d <= 1.0;
-    int pixel = fraction ? static_cast<int>(end ? std::lround(d * size) : std::floor(d * size))
-                         : static_cast<int>(d) - (end ? 0 : 1); // 1-based inclusive -> [begin, end)
-    return std::clamp(pixel, 0, size);
+    // Clamped before the conversion to int (a bound past INT_MAX has no int value).
+    const double pixel = fraction ? (end ? std::round(d * size) : std::floor(d * size))
+                                  : std::floor(d) - (end ? 0 : 1); // 1-based inclusive -> [begin, end)
+    return static_cast<int>(std::clamp(pixel, 0.0, static_cast<double>(size)));
 }
 
 int renderCommand(std::vector<std::string> args) {
@@ -223,6 +229,9 @@ int renderCommand(std::vector<std::string> args) {
             n = std::string(digits.size() > n.size() ? digits.size() - n.size() : 0, '0') + n;
             output = (b.parent_path() / (b.stem().string() + n + b.extension().string())).string();
         }
+        // Every output checked before the frame is rendered, so that a bad one leaves no file.
+        checkOutputs({{scenePath, "the scene"}},
+                     {{output, "the image"}, {out.errorMap, "--error-map"}, {out.statsJson, "--stats-json"}});
         int rc = renderFrame(scenePath, output, parse, render, out);
         if (rc != 0) return rc;
     }
@@ -320,7 +329,16 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          static_cast<unsigned long long>(p.lightsCulled));
         }
     }
-    if (!out.statsJson.empty()) writeStatsJson(out.statsJson, stats, parseS, writeS, fb.width, fb.height);
+    if (!out.statsJson.empty()) {
+        try {
+            writeStatsJson(out.statsJson, stats, parseS, writeS, fb.width, fb.height);
+        } catch (...) { // no frame left half reported: its image and error map go too
+            std::error_code ec;
+            std::filesystem::remove(output, ec);
+            if (!out.errorMap.empty()) std::filesystem::remove(out.errorMap, ec);
+            throw;
+        }
+    }
     return 0;
 }
 

@@ -343,6 +343,9 @@ std::uint32_t SourceCache::load(const std::string& path, const std::string& disp
     if (it != byPath_.end()) return it->second;
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw LexError{~0u, 0, 0, path + ": error: is a folder, not a scene file"};
+    // A device or pipe (/dev/zero) could be read for ever: only regular files are scenes.
+    if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+        throw LexError{~0u, 0, 0, path + ": error: is not a regular file, not a scene file"};
     std::ifstream in(path, std::ios::binary);
     if (!in) throw LexError{~0u, 0, 0, path + ": error: cannot open the file (" + std::strerror(errno) + ")"};
     std::ostringstream ss;

@@ -62,6 +62,37 @@ def main():
                                capture_output=True, text=True)
             check(f"refused: {' '.join(bad[:1] + [os.path.basename(bad[1])])}",
                   r.returncode == 2 and words in r.stderr and not os.path.exists(out), r.stderr.strip())
+        # Outputs that would fail or destroy an input are refused before any work, leaving
+        # every file as it was; a statistics file that cannot be written takes the frame's
+        # image with it.
+        with open(scene) as f:
+            scene_text = f.read()
+        img = os.path.join(tmp, "img.png")
+        for name, extra, words in (
+                ("--stats-json over the scene", ["-o", img, "--stats-json", scene], "same file"),
+                ("--stats-json over the image", ["-o", os.path.join(tmp, "s.pov.png"), "--error-map", img,
+                                                 "--stats-json", os.path.join(tmp, "s.pov.png")], "same file"),
+                ("--error-map over the image", ["-o", img, "--error-map", img], "same file"),
+                ("--stats-json in a missing folder", ["-o", img, "--stats-json", os.path.join(tmp, "none", "s.json")],
+                 "does not exist"),
+                ("--stats-json on a folder", ["-o", img, "--stats-json", tmp], "is a folder"),
+                ("an unwritable --stats-json", ["-o", img, "--stats-json", "/proc/pencil-stats.json"], "statistics"),
+                ("a negative limit", ["-o", img, "--max-iterations", "-1"], "--max-iterations")):
+            r = subprocess.run([args.pencil, "render", scene, "-W", "16", "-H", "12", "--quiet"] + extra,
+                               capture_output=True, text=True)
+            with open(scene) as f:
+                intact = f.read() == scene_text
+            left = [n for n in os.listdir(tmp) if n in ("img.png", "s.pov.png")]
+            check(f"refused: {name}", r.returncode == 2 and words in r.stderr and intact and not left,
+                  f"exit {r.returncode}, {r.stderr.strip()!r}, scene intact {intact}, left {left}")
+        r = subprocess.run([args.pencil, "render", scene, "-o", img, "-W", "16", "-H", "12", "--quiet",
+                            "--region", "1,1,1e10,1e10"], capture_output=True, text=True)
+        check("a region bound past the image is clamped to it", r.returncode == 0, r.stderr.strip())
+        r = subprocess.run([args.pencil, "compare", img, img, "--report", img], capture_output=True, text=True)
+        check("refused: compare --report over an input", r.returncode == 2 and "same file" in r.stderr and
+              open(img, "rb").read(8) == b"\x89PNG\r\n\x1a\n", r.stderr.strip())
+        r = subprocess.run([args.pencil, "parse", "/dev/zero"], capture_output=True, text=True, timeout=30)
+        check("refused: a device for a scene", r.returncode == 2 and "regular file" in r.stderr, r.stderr.strip())
     print(f"{len(failures)} failed")
     return 1 if failures else 0
 
