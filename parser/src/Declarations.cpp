@@ -283,7 +283,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
             // "texture { A } texture { B }" declares a layered texture.
             while (lookahead().is(kw_texture)) {
                 Token more = next();
-                tex = layerTextures(*parseTexture(more), *tex, languageVersion(), locationOf(more));
+                tex = layerTextures(*parseTexture(more), std::move(tex), languageVersion(), locationOf(more));
             }
             return tex;
         }

@@ -288,8 +288,10 @@ public:
 // Texture blocks in a row make a layered texture: `top`'s layers over `under`'s (POV-Ray's
 // Link_Textures), with the unsupported features of both; `version` is the language version
 // where the second block starts (`where`).
-std::shared_ptr<const TextureItem> layerTextures(const TextureItem& top, const TextureItem& under, double version,
-                                                 const SourceLocation& where);
+// `top` layered over `under`, which is consumed: where nothing else holds it its layers are
+// moved, not copied, so that n texture blocks on one object cost O(n), not O(n^2).
+std::shared_ptr<const TextureItem> layerTextures(const TextureItem& top, std::shared_ptr<const TextureItem> under,
+                                                 double version, const SourceLocation& where);
 // Moves the pattern of every layer by `t` (a transform of the texture or of its object).
 void transformTexture(Texture& texture, const Transform& t);
 

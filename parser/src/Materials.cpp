@@ -212,14 +212,27 @@ std::shared_ptr<const InteriorItem> Interpreter::parseInterior(const Token& kw) 
     return in;
 }
 
-std::shared_ptr<const TextureItem> layerTextures(const TextureItem& top, const TextureItem& under, double version,
-                                                 const SourceLocation& where) {
+std::shared_ptr<const TextureItem> layerTextures(const TextureItem& top, std::shared_ptr<const TextureItem> under,
+                                                 double version, const SourceLocation& where) {
     auto tex = std::make_shared<TextureItem>(top);
     // Up to version 3.1 POV-Ray turns the layers' filter into transmit.
     if (version <= 3.1 + 1e-9) tex->unsupported.push_back(Unsupported{"layered textures in a version 3.1 (or older) scene", where});
-    tex->value.below.push_back(TextureLayer{under.value.pigment, under.value.finish});
-    tex->value.below.insert(tex->value.below.end(), under.value.below.begin(), under.value.below.end());
-    tex->unsupported.insert(tex->unsupported.end(), under.unsupported.begin(), under.unsupported.end());
+    if (under.use_count() == 1) {
+        // Only this call holds it (an object's texture so far, replaced by the result): every
+        // TextureItem is made non-const (make_shared<TextureItem>), so taking its parts is sound.
+        // The result's layers below its top: top's own, then under's top, then under's own.
+        TextureItem& owned = const_cast<TextureItem&>(*under);
+        std::deque<TextureLayer> below = std::move(owned.value.below);
+        below.push_front(TextureLayer{std::move(owned.value.pigment), std::move(owned.value.finish)});
+        below.insert(below.begin(), tex->value.below.begin(), tex->value.below.end());
+        tex->value.below = std::move(below);
+        tex->unsupported.insert(tex->unsupported.end(), std::make_move_iterator(owned.unsupported.begin()),
+                                std::make_move_iterator(owned.unsupported.end()));
+        return tex;
+    }
+    tex->value.below.push_back(TextureLayer{under->value.pigment, under->value.finish});
+    tex->value.below.insert(tex->value.below.end(), under->value.below.begin(), under->value.below.end());
+    tex->unsupported.insert(tex->unsupported.end(), under->unsupported.begin(), under->unsupported.end());
     return tex;
 }
 
@@ -285,7 +298,7 @@ std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) 
         if (copyDeclared(*this, t, first, m, "a material")) continue;
         if (t.is(kw_texture)) {
             auto tex = parseTexture(t);
-            m->texture = m->texture ? layerTextures(*tex, *m->texture, languageVersion(), locationOf(t)) : tex;
+            m->texture = m->texture ? layerTextures(*tex, std::move(m->texture), languageVersion(), locationOf(t)) : tex;
         } else if (t.is(kw_interior)) {
             m->interior = parseInterior(t);
         } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -145,8 +146,9 @@ struct Texture {
     Pigment pigment; // the top (or only) layer
     Finish finish;
     // A layered texture (several texture blocks on one object or in one declaration, the last
-    // written on top): the layers under the top one, the nearest to it first.
-    std::vector<TextureLayer> below;
+    // written on top): the layers under the top one, the nearest to it first. A deque: each
+    // texture block written goes on top, so the parser adds layers at the front.
+    std::deque<TextureLayer> below;
     bool layered() const { return !below.empty(); }
     // POV-Ray's Test_Opacity: opaque when any layer's pigment has no filter or transmit.
     bool opaque() const;
