@@ -348,6 +348,14 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         auto* arrp = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
         if (!arrp) in_.error(name, "'" + in_.spelling(name) + "' is not an array");
         auto keep = *arrp; // the dimension expression may redeclare the array
+        if (in_.lookahead().is(Punct::LBracket)) {
+            // An element that is an array: dimensions(A[i]) (arrays of arrays).
+            const Value& e = in_.arrayElement(name, *keep);
+            auto* inner = std::get_if<std::shared_ptr<ArrayValue>>(&e);
+            if (!inner) in_.error(name, "this element of '" + in_.spelling(name) + "' is not an array");
+            std::shared_ptr<ArrayValue> held = *inner;
+            keep = std::move(held);
+        }
         auto* arr = &keep;
         double r = static_cast<double>((*arr)->dims.size());
         if (fn.keyword == kw_dimension_size) {

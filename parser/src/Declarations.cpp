@@ -78,7 +78,7 @@ Value Interpreter::valueOf(const Token& ident) {
     return arrayElement(ident, *keep);
 }
 
-std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a) {
+std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a, bool chained) {
     std::size_t index = 0;
     for (std::size_t dim = 0; dim < a.dims.size(); ++dim) {
         Token lb = next();
@@ -95,15 +95,27 @@ std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a)
                           spelling(name) + "' (size " + std::to_string(a.dims[dim]) + ")");
         index = index * static_cast<std::size_t>(a.dims[dim]) + static_cast<std::size_t>(k);
     }
-    if (lookahead().is(Punct::LBracket)) error(lookahead(), "too many indices for '" + spelling(name) + "'");
+    if (lookahead().is(Punct::LBracket) &&
+        !(chained && std::holds_alternative<std::shared_ptr<ArrayValue>>(a.elements[index])))
+        error(lookahead(), "too many indices for '" + spelling(name) + "'");
     return index;
 }
 
 const Value& Interpreter::arrayElement(const Token& name, const ArrayValue& a) {
-    const Value& e = a.elements[parseArrayIndex(name, a)];
-    if (std::holds_alternative<std::monostate>(e))
-        error(name, "array element of '" + spelling(name) + "' used before it was initialised");
-    return e;
+    const ArrayValue* at = &a;
+    for (;;) {
+        const Value& e = at->elements[parseArrayIndex(name, *at, true)];
+        if (std::holds_alternative<std::monostate>(e))
+            error(name, "array element of '" + spelling(name) + "' used before it was initialised");
+        auto* inner = std::get_if<std::shared_ptr<ArrayValue>>(&e);
+        if (!inner || !lookahead().is(Punct::LBracket)) return e;
+        // An element that is an array, indexed in turn (A[1][0] with A[1] an array), as POV-Ray
+        // reads it; the inner array is held while its index is parsed (that expression could
+        // redeclare the outer one) and until the caller has read the element.
+        std::shared_ptr<ArrayValue> next = *inner;
+        chainedArray_ = std::move(next);
+        at = chainedArray_.get();
+    }
 }
 
 void Interpreter::declare(std::uint32_t name, Value value, bool local, const Token& at) {
@@ -444,6 +456,8 @@ Value Interpreter::parseRValue(bool allowObjects) {
         }
         auto sym = lookupChecked(t);
         const Value& v = sym->value;
+        // A function's name alone ("#declare G = F;") is the function itself, as POV-Ray copies it.
+        if (std::holds_alternative<std::shared_ptr<const FunctionDef>>(v) && !lookahead().is(Punct::LParen)) return v;
         if (std::holds_alternative<Numeric>(v) || std::holds_alternative<std::shared_ptr<const FunctionDef>>(v)) {
             unget(t);
             return parseNumeric();

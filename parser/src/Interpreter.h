@@ -64,7 +64,9 @@ public:
     const std::shared_ptr<Symbol>& lookupChecked(const Token& ident);
     Value valueOf(const Token& ident); // the identifier's value; array elements indexed by [..]
     // Reads "[i][j]..." for every dimension of the array named by `name`; returns the flat index.
-    std::size_t parseArrayIndex(const Token& name, const ArrayValue& a);
+    // The flat index of A[i][j]... over a's dimensions; `chained`: a further '[' may index an
+    // element that is itself an array (arrayElement), else it is an error.
+    std::size_t parseArrayIndex(const Token& name, const ArrayValue& a, bool chained = false);
     const Value& arrayElement(const Token& name, const ArrayValue& a); // an initialised element
     void declare(std::uint32_t name, Value value, bool local, const Token& at);
 
@@ -252,6 +254,7 @@ private:
     std::set<std::string> warningsShown_;
     int macroDepth_ = 0;
     int nesting_ = 0;
+    std::shared_ptr<ArrayValue> chainedArray_; // the inner array of the last A[i][j] read (arrayElement)
     // Where a directive's own expression (the condition of #if, #elseif, #while, the value of
     // #switch or #case) is being parsed: the frame count and that frame's block count then.
     // A directive met by lookahead right after it, in that frame and block, belongs to the block
