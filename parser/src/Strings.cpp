@@ -156,6 +156,7 @@ std::string Interpreter::parseStringAfter(const Token& t) {
             for (char& c : s) c = static_cast<char>(t.keyword == kw_strupr ? std::toupper(c) : std::tolower(c));
             return s;
         }
+        case kw_unsupported: error(t, "unsupported feature '" + spelling(t) + "' in a string"); // datetime()
         default: break;
         }
         break;
