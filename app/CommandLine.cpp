@@ -69,13 +69,14 @@ void checkOutputs(const std::vector<NamedPath>& inputs, const std::vector<NamedP
     for (const NamedPath& out : outputs) {
         if (out.path.empty()) continue;
         const fs::path dir = fs::absolute(out.path, ec).parent_path();
-        if (!fs::is_directory(dir, ec)) throw UsageError{"the folder of " + out.role + " '" + out.path + "' does not exist"};
-        if (fs::is_directory(out.path, ec)) throw UsageError{out.role + " '" + out.path + "' is a folder"};
-        if (::access(dir.c_str(), W_OK) != 0) throw UsageError{"the folder of " + out.role + " '" + out.path + "' is not writable"};
+        const std::string named = out.role + " '" + out.path + "'";
+        if (!fs::is_directory(dir, ec)) throw UsageError{"the folder of " + named + " does not exist"};
+        if (fs::is_directory(out.path, ec)) throw UsageError{named + " is a folder"};
+        if (::access(dir.c_str(), W_OK) != 0) throw UsageError{"the folder of " + named + " is not writable"};
         const std::string k = key(out.path);
-        for (const auto& [other, named] : seen)
+        for (const auto& [other, earlier] : seen)
             if (other == k)
-                throw UsageError{out.role + " '" + out.path + "' is the same file as " + named->role + " '" + named->path + "'"};
+                throw UsageError{named + " is the same file as " + earlier->role + " '" + earlier->path + "'"};
         seen.emplace_back(k, &out);
     }
 }

@@ -88,6 +88,24 @@ Numeric ExpressionParser::colourKeyword(const Token& kw) {
             c.v[i] = g == 1.0 || lin <= 0.0 ? lin : std::pow(lin, 1.0 / g);
         }
     }
+    // Component modifiers may follow, as after "color" (POV-Ray's Parse_Colour loops over them):
+    // "rgb <1, 2, 3> transmit 0.5".
+    for (;;) {
+        const Token& m = in_.lookahead();
+        if (m.kind != TokenKind::Keyword) break;
+        int index = -1;
+        switch (m.keyword) {
+        case kw_red: index = 0; break;
+        case kw_green: index = 1; break;
+        case kw_blue: index = 2; break;
+        case kw_filter: index = 3; break;
+        case kw_transmit: index = 4; break;
+        default: break;
+        }
+        if (index < 0) break;
+        in_.next();
+        c.v[index] = in_.parseFloat();
+    }
     return c;
 }
 

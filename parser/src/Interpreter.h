@@ -64,8 +64,8 @@ public:
     const std::shared_ptr<Symbol>& lookupChecked(const Token& ident);
     Value valueOf(const Token& ident); // the identifier's value; array elements indexed by [..]
     // Reads "[i][j]..." for every dimension of the array named by `name`; returns the flat index.
-    // The flat index of A[i][j]... over a's dimensions; `chained`: a further '[' may index an
-    // element that is itself an array (arrayElement), else it is an error.
+    // `chained`: a further '[' may index an element that is itself an array (arrayElement),
+    // else it is an error.
     std::size_t parseArrayIndex(const Token& name, const ArrayValue& a, bool chained = false);
     const Value& arrayElement(const Token& name, const ArrayValue& a); // an initialised element
     void declare(std::uint32_t name, Value value, bool local, const Token& at);

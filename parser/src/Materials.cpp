@@ -298,7 +298,8 @@ std::shared_ptr<const MaterialItem> Interpreter::parseMaterial(const Token& kw) 
         if (copyDeclared(*this, t, first, m, "a material")) continue;
         if (t.is(kw_texture)) {
             auto tex = parseTexture(t);
-            m->texture = m->texture ? layerTextures(*tex, std::move(m->texture), languageVersion(), locationOf(t)) : tex;
+            m->texture =
+                m->texture ? layerTextures(*tex, std::move(m->texture), languageVersion(), locationOf(t)) : tex;
         } else if (t.is(kw_interior)) {
             m->interior = parseInterior(t);
         } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {

@@ -369,13 +369,16 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
         switch (outsidePigment(t.keyword)) {
         case kw_texture: {
             auto tex = parseTexture(t);
-            node->texture = node->texture ? layerTextures(*tex, std::move(node->texture), languageVersion(), locationOf(t)) : tex;
+            node->texture =
+                node->texture ? layerTextures(*tex, std::move(node->texture), languageVersion(), locationOf(t)) : tex;
             break;
         }
         case kw_interior_texture: {
             auto tex = parseTexture(t);
             node->interiorTexture =
-                node->interiorTexture ? layerTextures(*tex, std::move(node->interiorTexture), languageVersion(), locationOf(t)) : tex;
+                node->interiorTexture
+                    ? layerTextures(*tex, std::move(node->interiorTexture), languageVersion(), locationOf(t))
+                    : tex;
             node->interiorTextureAt = t;
             break;
         }

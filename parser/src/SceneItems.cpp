@@ -133,7 +133,8 @@ std::shared_ptr<const Camera> Interpreter::parseCamera(const Token& kw) {
         Vec3 d = *lookAt - cam->position;
         // POV-Ray 3.7 refuses a look_at within 1e-5 of the location (squared length under its
         // EPSILON, 1e-10), where the direction could not be normalised reliably.
-        if (!(d.squaredNorm() >= 1e-10)) error(kw, "camera location and look_at must be different (they are closer than 1e-5)");
+        if (!(d.squaredNorm() >= 1e-10))
+            error(kw, "camera location and look_at must be different (they are closer than 1e-5)");
         d.normalize();
         Vec3 r = cam->sky.cross(d);
         if (r.norm() < 1e-10) {

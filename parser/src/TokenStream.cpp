@@ -569,7 +569,13 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
                 if (arr) {
                     auto keep = *arr;
                     Token arrayName = rawNext();
-                    std::size_t index = parseArrayIndex(arrayName, *keep);
+                    std::size_t index = parseArrayIndex(arrayName, *keep, true);
+                    // A[i][j] with A[i] an array: the element of the inner array is the one passed.
+                    while (lookahead().is(Punct::LBracket)) {
+                        std::shared_ptr<ArrayValue> inner = std::get<std::shared_ptr<ArrayValue>>(keep->elements[index]);
+                        keep = std::move(inner);
+                        index = parseArrayIndex(arrayName, *keep, true);
+                    }
                     Value element = keep->elements[index];
                     if (std::holds_alternative<std::monostate>(element))
                         error(arrayName, "array element of '" + spelling(arrayName) + "' used before it was initialised");

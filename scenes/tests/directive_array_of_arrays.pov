@@ -10,3 +10,9 @@
 #declare F = function(x) { x * 2 }
 #declare G = F;
 #debug concat("@@", str(G(2), 0, 3), " ", str(F(3) + 1, 0, 3), "\n")
+// an element assigned an array, read through a macro's parameter (passed by reference)
+#macro Show(X) #debug concat("@@", str(X, 0, 0), "\n") #end
+#declare C = array[2];
+#declare C[0] = array[2] { 1, 2 };
+Show(C[0][1])
+Show(A[1][2] * 2)

@@ -50,7 +50,8 @@ bool Quadric::insideBox(double epsilon, Vec3& lo, Vec3& hi) const {
     // Margins far above the rounding of the inverse and of the hits' coordinates.
     const double size = x0.cwiseAbs().maxCoeff();
     for (int k = 0; k < 3; ++k) {
-        const double half = std::sqrt(rho * (1.0 + 1e-6) * std::max(inv(k, k), 0.0)) * (1.0 + 1e-6) + 1e-9 * (1.0 + size);
+        const double half =
+            std::sqrt(rho * (1.0 + 1e-6) * std::max(inv(k, k), 0.0)) * (1.0 + 1e-6) + 1e-9 * (1.0 + size);
         lo[k] = x0[k] - half;
         hi[k] = x0[k] + half;
     }
