@@ -140,7 +140,9 @@ Value Interpreter::evaluateFunction(const FunctionDef& f, const std::vector<Nume
     currentFunctionEnd_ = toks[f.end];
     currentFunctionEnd_.kind = TokenKind::EndOfInput;
     pushFrame(Frame{Frame::FunctionBody, f.file, f.begin, f.end, {}, at, true, 0, scopes_.depth()});
-    Numeric result = parseNumeric();
+    // The whole body is one expression of the full grammar: POV-Ray's function syntax takes
+    // comparisons and & | without the parentheses a scene expression needs ("a < 1").
+    Numeric result = parseExpression();
     Token end = next();
     if (end.kind != TokenKind::EndOfInput) unexpected(end, "the end of the function body");
     popFrame();
