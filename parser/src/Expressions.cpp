@@ -96,6 +96,24 @@ Numeric ExpressionParser::logical() {
 }
 
 Numeric ExpressionParser::relational() {
+    // Two strings compare as strcmp orders them ("a" < "b", S = "abc"), as in POV-Ray.
+    if (!pendingPrimary && in_.isStringStart(in_.lookahead())) {
+        const std::string left = in_.parseString();
+        Token opTok = in_.next();
+        int order;
+        switch (opTok.kind == TokenKind::Punct ? opTok.punct : Punct::Comma) {
+        case Punct::Less: order = 0; break;
+        case Punct::LessEqual: order = 1; break;
+        case Punct::Equal: order = 2; break;
+        case Punct::NotEqual: order = 3; break;
+        case Punct::GreaterEqual: order = 4; break;
+        case Punct::Greater: order = 5; break;
+        default: in_.unexpected(opTok, "a comparison after a string (a string is not a number)");
+        }
+        const int c = left.compare(in_.parseString());
+        const bool r[] = {c < 0, c <= 0, c == 0, c != 0, c >= 0, c > 0};
+        return Numeric::scalar(r[order] ? 1.0 : 0.0);
+    }
     Numeric a = additive();
     for (;;) {
         Token t = in_.lookahead();
