@@ -391,8 +391,9 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     }
     case kw_defined: {
         in_.expect(Punct::LParen, "after 'defined'");
-        Token name = in_.next();
-        bool d = name.kind == TokenKind::Identifier && in_.lookup(name.symbol) != nullptr;
+        // Read raw, as #ifdef reads it: a macro's name is not called, an element may be asked about.
+        Token name = in_.pushback_.empty() ? in_.rawNext() : in_.next();
+        const bool d = name.kind == TokenKind::Identifier && in_.nameDefined(name);
         in_.expect(Punct::RParen, "to close 'defined'");
         return Numeric::scalar(d ? 1.0 : 0.0);
     }

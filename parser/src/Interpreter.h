@@ -83,6 +83,7 @@ public:
     std::string parseStringAfter(const Token& first);
     Value parseRValue(bool allowObjects = true); // any value (for #declare and macro arguments)
     bool isStringStart(const Token& t);
+    bool nameDefined(const Token& name); // #ifdef's and defined()'s test, indices read raw
 
     // ---- scene items (SceneItems.cpp, Objects.cpp, Materials.cpp) ----
     std::shared_ptr<ObjectNode> parseObject(const Token& keyword);

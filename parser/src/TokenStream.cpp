@@ -325,42 +325,42 @@ void Interpreter::directiveIf(const Token& d) {
     else enterElseBranches(d);
 }
 
+// Whether the identifier `name` (read raw: a macro's name is not called) is declared, or with
+// indices A[i]... whether that element is initialised (an index out of range: not defined).
+bool Interpreter::nameDefined(const Token& name) {
+    if (name.kind == TokenKind::Keyword) return false; // reserved words are never "declared"
+    if (name.kind != TokenKind::Identifier) unexpected(name, "an identifier");
+    auto sym = lookup(name.symbol);
+    if (!sym) return false;
+    if (!rawAt(0).is(Punct::LBracket)) return true;
+    auto* arrp = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
+    if (!arrp) error(rawAt(0), "'" + spelling(name) + "' is not an array");
+    auto keep = *arrp; // the index expression may redeclare the array
+    auto* arr = &keep;
+    bool defined = true;
+    std::size_t index = 0;
+    for (std::size_t dim = 0; rawAt(0).is(Punct::LBracket); ++dim) {
+        rawNext();
+        double i = parseFloat();
+        Token rb = expect(Punct::RBracket, "after the array index");
+        if (dim >= (*arr)->dims.size()) error(rb, "too many indices for '" + spelling(name) + "'");
+        long k = static_cast<long>(std::clamp(checkedInteger(i, rb), -1LL, 1LL << 40));
+        if (k < 0 || k >= (*arr)->dims[dim]) {
+            defined = false;
+            index = ~std::size_t(0);
+        } else if (index != ~std::size_t(0)) {
+            index = index * (*arr)->dims[dim] + k;
+        }
+    }
+    if (index != ~std::size_t(0)) defined = !std::holds_alternative<std::monostate>((*arr)->elements[index]);
+    return defined;
+}
+
 void Interpreter::directiveIfdef(const Token& d, bool wantDefined) {
     Token lp = rawNext();
     bool paren = lp.is(Punct::LParen);
     Token name = paren ? rawNext() : lp;
-    bool defined = false;
-    if (name.kind == TokenKind::Identifier) {
-        auto sym = lookup(name.symbol);
-        defined = sym != nullptr;
-        if (defined && rawAt(0).is(Punct::LBracket)) {
-            // #ifdef (A[i]): is that element initialised?
-            auto* arrp = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
-            if (!arrp) error(rawAt(0), "'" + spelling(name) + "' is not an array");
-            auto keep = *arrp; // the index expression may redeclare the array
-            auto* arr = &keep;
-            std::size_t index = 0;
-            for (std::size_t dim = 0; rawAt(0).is(Punct::LBracket); ++dim) {
-                rawNext();
-                double i = parseFloat();
-                Token rb = expect(Punct::RBracket, "after the array index");
-                if (dim >= (*arr)->dims.size()) error(rb, "too many indices for '" + spelling(name) + "'");
-                long k = static_cast<long>(std::clamp(checkedInteger(i, rb), -1LL, 1LL << 40));
-                if (k < 0 || k >= (*arr)->dims[dim]) {
-                    defined = false;
-                    index = ~std::size_t(0);
-                } else if (index != ~std::size_t(0)) {
-                    index = index * (*arr)->dims[dim] + k;
-                }
-            }
-            if (index != ~std::size_t(0))
-                defined = !std::holds_alternative<std::monostate>((*arr)->elements[index]);
-        }
-    } else if (name.kind == TokenKind::Keyword) {
-        defined = false; // reserved words are never "declared"
-    } else {
-        unexpected(name, "an identifier");
-    }
+    const bool defined = nameDefined(name);
     if (paren) expect(Punct::RParen, "after the identifier");
     if (defined == wantDefined) frames_.back().blocks.push_back(Block{Block::If, d});
     else enterElseBranches(d);
