@@ -305,6 +305,9 @@ Numeric ExpressionParser::primary() {
         case kw_transmit:
             in_.unget(t);
             return fromColour(in_.parseColour());
+        case kw_prod: // reserved words of POV-Ray 3.7 whose functions are not implemented
+        case kw_sum:
+        case kw_vturbulence:
         case kw_unsupported: in_.error(t, "unsupported feature '" + in_.spelling(t) + "' in an expression");
         default: return callBuiltin(t);
         }
