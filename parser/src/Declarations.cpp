@@ -203,12 +203,29 @@ void Interpreter::directiveDeclare(const Token& d, bool local) {
     }
 }
 
+namespace {
+// A copy of an array and of the arrays it holds (elements can be written in place, C[0][1] = 5,
+// so a copy must share none of them).
+std::shared_ptr<ArrayValue> copyArray(const ArrayValue& a) {
+    auto out = std::make_shared<ArrayValue>(a);
+    for (Value& e : out->elements)
+        if (auto* inner = std::get_if<std::shared_ptr<ArrayValue>>(&e)) e = copyArray(**inner);
+    return out;
+}
+} // namespace
+
 void Interpreter::assignArrayElement(const Token& nameTok, const std::shared_ptr<Symbol>& sym, bool) {
     auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
     if (!arr) error(nameTok, "'" + spelling(nameTok) + "' is not an array");
     auto keep = *arr; // the index or the value may redeclare the array itself
-    ArrayValue& a = *keep;
-    std::size_t index = parseArrayIndex(nameTok, a);
+    std::shared_ptr<ArrayValue> target = keep; // the array written: an inner one for C[0][1]
+    std::size_t index = parseArrayIndex(nameTok, *target, true);
+    while (lookahead().is(Punct::LBracket)) { // an element that is an array, indexed in turn
+        std::shared_ptr<ArrayValue> inner = std::get<std::shared_ptr<ArrayValue>>(target->elements[index]);
+        target = std::move(inner);
+        index = parseArrayIndex(nameTok, *target, true);
+    }
+    ArrayValue& a = *target;
     expect(Punct::Equal, "in the array element assignment");
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
@@ -463,7 +480,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
             return parseNumeric();
         }
         if (auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
-            if (!lookahead().is(Punct::LBracket)) return std::make_shared<ArrayValue>(**arr); // arrays copy
+            if (!lookahead().is(Punct::LBracket)) return copyArray(**arr); // arrays copy, deeply
             auto keep = *arr; // an index expression could redeclare the array
             Value e = arrayElement(t, *keep);
             if (auto* n = std::get_if<Numeric>(&e)) {

@@ -16,3 +16,11 @@
 #declare C[0] = array[2] { 1, 2 };
 Show(C[0][1])
 Show(A[1][2] * 2)
+// an inner element written in place, through a copy (which shares nothing) and by a macro's
+// parameter passed by reference
+#declare C[0][1] = 5;
+#declare D = C;
+#declare D[0][0] = 6;
+#macro SetTo9(X) #declare X = 9; #end
+SetTo9(C[0][0])
+#debug concat("@@", str(C[0][0], 0, 0), str(C[0][1], 0, 0), str(D[0][0], 0, 0), str(D[0][1], 0, 0), "\n")
