@@ -33,6 +33,15 @@ std::vector<Numeric> ExpressionParser::arguments(const Token& fn, std::size_t mi
 
 namespace {
 
+// C's (int) x as POV-Ray 3.7 computes int(), div() and seed() on x86-64: toward zero, and
+// INT_MIN for a value outside int's range or NaN (the cvttsd2si result); as a double, so that
+// int(-0.5) is 0, not -0.
+double cInt(double x) {
+    const double t = std::trunc(x);
+    if (!(t >= -2147483648.0 && t <= 2147483647.0)) return -2147483648.0;
+    return static_cast<double>(static_cast<int>(t));
+}
+
 double requireFloat(Interpreter& in, const Token& fn, const Numeric& n, int which) {
     if (!n.isFloat())
         in.error(fn, "argument " + std::to_string(which) + " of '" + in.spelling(fn) + "' must be a float");
@@ -177,7 +186,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         for (int i = 0; i < r.size; ++i) r.v[i] = std::fabs(r.v[i]);
         return r;
     }
-    case kw_int: return one([](double x) { return std::trunc(x); });
+    case kw_int: return one(cInt);
     case kw_floor: return one([](double x) { return std::floor(x); });
     case kw_ceil: return one([](double x) { return std::ceil(x); });
     case kw_radians: return one([](double x) { return x * M_PI / 180.0; });
@@ -238,7 +247,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         auto a = arguments(fn, 2, 2);
         double p = requireFloat(in_, fn, a[0], 1), q = requireFloat(in_, fn, a[1], 2);
         if (q == 0.0) in_.error(fn, "division by zero in div()");
-        return Numeric::scalar(std::trunc(p / q));
+        return Numeric::scalar(cInt(p / q));
     }
     case kw_min:
     case kw_max: {
@@ -304,8 +313,8 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
     }
     case kw_seed: {
         auto a = arguments(fn, 1, 1);
-        // The generator starts from the seed truncated to an int, wrapped to 32 bits.
-        auto s = in_.checkedInteger(requireFloat(in_, fn, a[0], 1), fn);
+        // The generator starts from the seed converted to an int as C converts it (cInt).
+        const double s = cInt(requireFloat(in_, fn, a[0], 1));
         in_.randomStreams_.push_back(static_cast<std::uint32_t>(static_cast<std::int32_t>(s)));
         return Numeric::scalar(static_cast<double>(in_.randomStreams_.size() - 1));
     }
