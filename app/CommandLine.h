@@ -25,7 +25,8 @@ bool takeFlag(std::vector<std::string>& args, const std::string& name);
 int parseSize(const std::string& value, const std::string& option, int maxValue);
 
 // Refuses, before any work, outputs that would fail or destroy an input: an output in a
-// folder that does not exist, one that is a folder, and two named paths that are the same file
+// folder that does not exist or cannot be written, one that is a folder, and two named paths
+// that are the same file
 // (an output over an input, or two outputs over each other). Each entry: the path and what it is
 // ("the scene", "--stats-json").
 struct NamedPath {

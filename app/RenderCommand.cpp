@@ -180,10 +180,7 @@ int renderCommand(std::vector<std::string> args) {
     out.ext = ext;
     if (ext != ".png" && ext != ".exr")
         throw UsageError{"cannot tell the image format of '" + output + "': use a .png or .exr name"};
-    std::filesystem::path dir = std::filesystem::absolute(output).parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw UsageError{"the output folder '" + dir.string() + "' does not exist"};
-    if (::access(dir.c_str(), W_OK) != 0) throw UsageError{"the output folder '" + dir.string() + "' is not writable"};
+    // The outputs' folders, and outputs over inputs, are checked per frame (checkOutputs).
 
     if (finalFrame < initialFrame) throw UsageError{"+KFF must not be smaller than +KFI"};
     const bool animated = finalFrame > initialFrame;

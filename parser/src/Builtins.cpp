@@ -99,22 +99,7 @@ Numeric ExpressionParser::colourKeyword(const Token& kw) {
     }
     // Component modifiers may follow, as after "color" (POV-Ray's Parse_Colour loops over them):
     // "rgb <1, 2, 3> transmit 0.5".
-    for (;;) {
-        const Token& m = in_.lookahead();
-        if (m.kind != TokenKind::Keyword) break;
-        int index = -1;
-        switch (m.keyword) {
-        case kw_red: index = 0; break;
-        case kw_green: index = 1; break;
-        case kw_blue: index = 2; break;
-        case kw_filter: index = 3; break;
-        case kw_transmit: index = 4; break;
-        default: break;
-        }
-        if (index < 0) break;
-        in_.next();
-        c.v[index] = in_.parseFloat();
-    }
+    in_.parseComponentModifiers(c);
     return c;
 }
 
@@ -379,7 +364,7 @@ Numeric ExpressionParser::callBuiltin(const Token& fn) {
         auto keep = *arrp; // the dimension expression may redeclare the array
         if (in_.lookahead().is(Punct::LBracket)) {
             // An element that is an array: dimensions(A[i]) (arrays of arrays).
-            const Value& e = in_.arrayElement(name, *keep);
+            const Value& e = in_.arrayElement(name, keep);
             auto* inner = std::get_if<std::shared_ptr<ArrayValue>>(&e);
             if (!inner) in_.error(name, "this element of '" + in_.spelling(name) + "' is not an array");
             std::shared_ptr<ArrayValue> held = *inner;

@@ -75,7 +75,7 @@ Value Interpreter::valueOf(const Token& ident) {
     auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
     if (!arr || !lookahead().is(Punct::LBracket)) return sym->value;
     auto keep = *arr; // an index expression could redeclare the array
-    return arrayElement(ident, *keep);
+    return arrayElement(ident, keep);
 }
 
 std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a, bool chained) {
@@ -101,21 +101,26 @@ std::size_t Interpreter::parseArrayIndex(const Token& name, const ArrayValue& a,
     return index;
 }
 
-const Value& Interpreter::arrayElement(const Token& name, const ArrayValue& a) {
-    const ArrayValue* at = &a;
-    for (;;) {
-        const Value& e = at->elements[parseArrayIndex(name, *at, true)];
-        if (std::holds_alternative<std::monostate>(e))
-            error(name, "array element of '" + spelling(name) + "' used before it was initialised");
-        auto* inner = std::get_if<std::shared_ptr<ArrayValue>>(&e);
-        if (!inner || !lookahead().is(Punct::LBracket)) return e;
-        // An element that is an array, indexed in turn (A[1][0] with A[1] an array), as POV-Ray
-        // reads it; the inner array is held while its index is parsed (that expression could
-        // redeclare the outer one) and until the caller has read the element.
-        std::shared_ptr<ArrayValue> next = *inner;
-        chainedArray_ = std::move(next);
-        at = chainedArray_.get();
+Interpreter::ElementRef Interpreter::elementAt(const Token& name, std::shared_ptr<ArrayValue> a) {
+    // An element that is an array is indexed in turn (A[1][0] with A[1] an array), as POV-Ray
+    // reads it; each array is held while its index is parsed (that expression could redeclare
+    // the outer one). parseArrayIndex lets a '[' follow only an element that is an array.
+    std::size_t index = parseArrayIndex(name, *a, true);
+    while (lookahead().is(Punct::LBracket)) {
+        std::shared_ptr<ArrayValue> inner = std::get<std::shared_ptr<ArrayValue>>(a->elements[index]);
+        a = std::move(inner);
+        index = parseArrayIndex(name, *a, true);
     }
+    return {std::move(a), index};
+}
+
+const Value& Interpreter::arrayElement(const Token& name, std::shared_ptr<ArrayValue> a) {
+    ElementRef r = elementAt(name, std::move(a));
+    elementHolder_ = std::move(r.array); // held until the caller has read the element
+    const Value& e = elementHolder_->elements[r.index];
+    if (std::holds_alternative<std::monostate>(e))
+        error(name, "array element of '" + spelling(name) + "' used before it was initialised");
+    return e;
 }
 
 void Interpreter::declare(std::uint32_t name, Value value, bool local, const Token& at) {
@@ -218,14 +223,9 @@ void Interpreter::assignArrayElement(const Token& nameTok, const std::shared_ptr
     auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&sym->value);
     if (!arr) error(nameTok, "'" + spelling(nameTok) + "' is not an array");
     auto keep = *arr; // the index or the value may redeclare the array itself
-    std::shared_ptr<ArrayValue> target = keep; // the array written: an inner one for C[0][1]
-    std::size_t index = parseArrayIndex(nameTok, *target, true);
-    while (lookahead().is(Punct::LBracket)) { // an element that is an array, indexed in turn
-        std::shared_ptr<ArrayValue> inner = std::get<std::shared_ptr<ArrayValue>>(target->elements[index]);
-        target = std::move(inner);
-        index = parseArrayIndex(nameTok, *target, true);
-    }
-    ArrayValue& a = *target;
+    const ElementRef target = elementAt(nameTok, keep); // an inner array's element for C[0][1]
+    ArrayValue& a = *target.array;
+    const std::size_t index = target.index;
     expect(Punct::Equal, "in the array element assignment");
     Value v = parseRValue();
     if (lookahead().is(Punct::Semicolon)) next();
@@ -482,7 +482,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
         if (auto* arr = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
             if (!lookahead().is(Punct::LBracket)) return copyArray(**arr); // arrays copy, deeply
             auto keep = *arr; // an index expression could redeclare the array
-            Value e = arrayElement(t, *keep);
+            Value e = arrayElement(t, keep);
             if (auto* n = std::get_if<Numeric>(&e)) {
                 ExpressionParser p(*this);
                 p.pendingPrimary = *n;

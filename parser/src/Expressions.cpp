@@ -333,7 +333,7 @@ Numeric ExpressionParser::identifierValue(const Token& t) {
     }
     if (auto* a = std::get_if<std::shared_ptr<ArrayValue>>(&v)) {
         auto keep = *a; // the element expression may redeclare the array
-        const Value& e = in_.arrayElement(t, *keep);
+        const Value& e = in_.arrayElement(t, keep);
         if (auto* n = std::get_if<Numeric>(&e)) return *n;
         in_.error(t, "expected a number, but this element of '" + in_.spelling(t) + "' is " + typeName(e));
     }
@@ -382,23 +382,31 @@ Vec3 Interpreter::parseVector3() {
 }
 
 namespace {
-bool isComponentKeyword(const Token& t) {
-    if (t.kind != TokenKind::Keyword) return false;
+// The component a modifier keyword sets (red, green, blue, filter, transmit: 0 to 4), or -1.
+int componentIndex(const Token& t) {
+    if (t.kind != TokenKind::Keyword) return -1;
     switch (t.keyword) {
-    case kw_red:
-    case kw_green:
-    case kw_blue:
-    case kw_filter:
-    case kw_transmit: return true;
-    default: return false;
+    case kw_red: return 0;
+    case kw_green: return 1;
+    case kw_blue: return 2;
+    case kw_filter: return 3;
+    case kw_transmit: return 4;
+    default: return -1;
     }
 }
 } // namespace
 
+void Interpreter::parseComponentModifiers(Numeric& c) {
+    for (int i; (i = componentIndex(lookahead())) >= 0;) {
+        next();
+        c.v[i] = parseFloat();
+    }
+}
+
 Colour Interpreter::parseColour() {
     if (!acceptKeyword(kw_color)) acceptKeyword(kw_colour);
     Colour c;
-    if (!isComponentKeyword(lookahead())) {
+    if (componentIndex(lookahead()) < 0) {
         Token at = lookahead();
         Numeric n = parseExpression();
         if (n.size == 2) error(at, "expected a colour, found a 2-component vector");
@@ -407,21 +415,9 @@ Colour Interpreter::parseColour() {
         if (n.size == 1) c.filter = c.transmit = n.v[0];
     }
     // Component modifiers may follow: "color rgb <1,0,0> filter 0.5", "color red 1 green 0.5".
-    for (;;) {
-        Token t = lookahead();
-        if (!isComponentKeyword(t)) break;
-        next();
-        double v = parseFloat();
-        switch (t.keyword) {
-        case kw_red: c.red = v; break;
-        case kw_green: c.green = v; break;
-        case kw_blue: c.blue = v; break;
-        case kw_filter: c.filter = v; break;
-        case kw_transmit: c.transmit = v; break;
-        default: break;
-        }
-    }
-    return c;
+    Numeric n = fromColour(c);
+    parseComponentModifiers(n);
+    return toColour(n);
 }
 
 } // namespace pencil::sdl

@@ -67,7 +67,14 @@ public:
     // `chained`: a further '[' may index an element that is itself an array (arrayElement),
     // else it is an error.
     std::size_t parseArrayIndex(const Token& name, const ArrayValue& a, bool chained = false);
-    const Value& arrayElement(const Token& name, const ArrayValue& a); // an initialised element
+    // The element A[i]...[j]... names, descending into elements that are arrays (A[1][0]): the
+    // innermost array (held) and the index in it.
+    struct ElementRef {
+        std::shared_ptr<ArrayValue> array;
+        std::size_t index = 0;
+    };
+    ElementRef elementAt(const Token& name, std::shared_ptr<ArrayValue> a);
+    const Value& arrayElement(const Token& name, std::shared_ptr<ArrayValue> a); // an initialised element
     void declare(std::uint32_t name, Value value, bool local, const Token& at);
 
     // ---- expressions (Expressions.cpp, Builtins.cpp, Strings.cpp) ----
@@ -79,6 +86,7 @@ public:
     long long parseInteger();
     Vec3 parseVector3();
     Colour parseColour();          // colour keywords, expressions, component modifiers
+    void parseComponentModifiers(Numeric& colour); // "red 1 filter 0.5" ...: components 0 to 4
     std::string parseString();
     std::string parseStringAfter(const Token& first);
     Value parseRValue(bool allowObjects = true); // any value (for #declare and macro arguments)
@@ -222,6 +230,8 @@ private:
     void closeUserFile(const Token& ident);
     bool readPermitted(const std::string& path) const;
     bool parseCondition(const Token& d); // "(expr)" -> truth
+    // The condition of #if/#elseif/#while or the value of #switch/#case, under a HeaderGuard.
+    Numeric directiveExpression();
     // Skips tokens of the current frame to the matching #else/#elseif/#end (stopAtElse) or #end.
     // Returns the directive it stopped at (already consumed).
     Token skipConditional(const Token& from, bool stopAtElse, bool stopAtCase);
@@ -255,7 +265,7 @@ private:
     std::set<std::string> warningsShown_;
     int macroDepth_ = 0;
     int nesting_ = 0;
-    std::shared_ptr<ArrayValue> chainedArray_; // the inner array of the last A[i][j] read (arrayElement)
+    std::shared_ptr<ArrayValue> elementHolder_; // the array of the last element read (arrayElement)
     // Where a directive's own expression (the condition of #if, #elseif, #while, the value of
     // #switch or #case) is being parsed: the frame count and that frame's block count then.
     // A directive met by lookahead right after it, in that frame and block, belongs to the block

@@ -114,8 +114,8 @@ const Token& Interpreter::lookahead() {
             return rawAt(0);
         }
         const Token& t = f.toks[f.pos];
-        const bool afterHeader = header_.frames == frames_.size() && header_.blocks == f.blocks.size();
-        if (t.kind == TokenKind::Directive && !afterHeader && isSafeInLookahead(t)) {
+        if (t.kind == TokenKind::Directive &&
+            !(header_.frames == frames_.size() && header_.blocks == f.blocks.size()) && isSafeInLookahead(t)) {
             Token d = t;
             ++f.pos;
             runDirective(d);
@@ -260,10 +260,14 @@ struct Interpreter::HeaderGuard {
     HeaderGuard& operator=(const HeaderGuard&) = delete;
 };
 
-bool Interpreter::parseCondition(const Token& d) {
+Numeric Interpreter::directiveExpression() {
     HeaderGuard header(*this);
+    return parseExpression(); // parenthesised: the full grammar applies
+}
+
+bool Interpreter::parseCondition(const Token& d) {
     Token at = lookahead();
-    Numeric n = parseExpression(); // conditions are parenthesised: the full grammar applies
+    Numeric n = directiveExpression();
     if (!n.isFloat()) error(at, "the condition of #" + spelling(d) + " must be a float");
     double v = n.v[0];
     return std::abs(v) > 1e-10;
@@ -414,10 +418,7 @@ void Interpreter::directiveFor(const Token& d) {
 
 void Interpreter::directiveSwitch(const Token& d) {
     Token at = lookahead();
-    Numeric sv = [&] {
-        HeaderGuard header(*this);
-        return parseExpression();
-    }();
+    Numeric sv = directiveExpression();
     if (!sv.isFloat()) error(at, "the value of #switch must be a float");
     double value = sv.v[0];
     for (;;) {
@@ -428,10 +429,7 @@ void Interpreter::directiveSwitch(const Token& d) {
             match = true;
         } else if (stop.keyword == kw_case) {
             Token cat = lookahead();
-            Numeric cv = [&] {
-                HeaderGuard header(*this);
-                return parseExpression();
-            }();
+            Numeric cv = directiveExpression();
             if (!cv.isFloat()) error(cat, "the value of #case must be a float");
             double c = cv.v[0];
             match = std::abs(c - value) < 1e-10;
@@ -567,15 +565,9 @@ void Interpreter::invokeMacro(const Token& name, const MacroDef& m) {
                 auto sym = lookup(rawAt(0).symbol);
                 auto* arr = sym ? std::get_if<std::shared_ptr<ArrayValue>>(&sym->value) : nullptr;
                 if (arr) {
-                    auto keep = *arr;
                     Token arrayName = rawNext();
-                    std::size_t index = parseArrayIndex(arrayName, *keep, true);
                     // A[i][j] with A[i] an array: the element of the inner array is the one passed.
-                    while (lookahead().is(Punct::LBracket)) {
-                        std::shared_ptr<ArrayValue> inner = std::get<std::shared_ptr<ArrayValue>>(keep->elements[index]);
-                        keep = std::move(inner);
-                        index = parseArrayIndex(arrayName, *keep, true);
-                    }
+                    auto [keep, index] = elementAt(arrayName, *arr);
                     Value element = keep->elements[index];
                     if (std::holds_alternative<std::monostate>(element))
                         error(arrayName, "array element of '" + spelling(arrayName) + "' used before it was initialised");
