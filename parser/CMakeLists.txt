@@ -7,6 +7,7 @@ add_library(pencil_parser
   src/Keywords.cpp
   src/Lexer.cpp
   src/Materials.cpp
+  src/Normals.cpp
   src/Patterns.cpp
   src/Objects.cpp
   src/Parser.cpp

@@ -4,6 +4,7 @@ add_library(pencil_tracer
   src/ExactTracer.cpp
   src/Fog.cpp
   src/Noise.cpp
+  src/NormalPattern.cpp
   src/Pattern.cpp
   src/ParaxialHit.cpp
   src/PencilTracer.cpp

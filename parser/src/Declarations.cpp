@@ -35,6 +35,7 @@ const char* typeName(const Value& v) {
         return m && m->value.pigments ? "a pigment_map" : "a color_map";
     }
     case 17: return "a sky_sphere";
+    case 19: return "a normal";
     case 18: return "a file identifier";
     }
     return "a value";
@@ -317,6 +318,7 @@ Value Interpreter::parseRValue(bool allowObjects) {
             return tex;
         }
         case kw_pigment: return parsePigment(t);
+        case kw_normal: return parseNormal(t, nullptr);
         case kw_finish: return parseFinish(t);
         case kw_interior: return parseInterior(t);
         case kw_material: return parseMaterial(t);
@@ -582,10 +584,17 @@ void Interpreter::directiveDefault(const Token& d) {
             tex->unsupported.insert(tex->unsupported.end(), p->unsupported.begin(), p->unsupported.end());
             defaultTexture_ = tex;
         } else if (t.is(kw_finish)) {
-            auto f = parseFinish(t);
             auto tex = std::make_shared<TextureItem>(*defaultTexture_);
+            auto f = parseFinish(t, &tex->value.finish);
             tex->value.finish = f->value;
             tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
+            defaultTexture_ = tex;
+        } else if (t.is(kw_normal)) {
+            auto tex = std::make_shared<TextureItem>(*defaultTexture_);
+            auto n = parseNormal(t, tex->value.normal.get());
+            // (one with an unsupported part is left out, under --skip-unsupported)
+            if (n->unsupported.empty()) tex->value.normal = std::make_shared<Normal>(n->value);
+            tex->unsupported.insert(tex->unsupported.end(), n->unsupported.begin(), n->unsupported.end());
             defaultTexture_ = tex;
         } else if (t.kind == TokenKind::Keyword && (outsidePigment(t.keyword) == kw_unsupported)) {
             unsupported(t, spelling(t) + " in #default");

@@ -107,7 +107,13 @@ public:
     std::shared_ptr<const BlendMapItem> parsePigmentMap(const Token& kw, bool average = false);
     std::shared_ptr<const SkySphereItem> parseSkySphereItem(const Token& kw);
     void parseSkySphere(const Token& kw);                   // the scene's sky_sphere
-    std::shared_ptr<const FinishItem> parseFinish(const Token& kw);
+    // ---- normals (Normals.cpp) ----
+    // normal { }: `start` is the normal it modifies (a texture's own), else the default's.
+    std::shared_ptr<const NormalItem> parseNormal(const Token& kw, const Normal* start);
+    void parseNormalBody(const Token& kw, const Token& open, Punct close, NormalItem& item);
+    // finish { }: `start` is the finish it modifies (a texture's own: POV-Ray's Parse_Finish
+    // changes the texture's finish in place), else the default texture's.
+    std::shared_ptr<const FinishItem> parseFinish(const Token& kw, const Finish* start = nullptr);
     std::shared_ptr<const InteriorItem> parseInterior(const Token& kw);
     std::shared_ptr<const MaterialItem> parseMaterial(const Token& kw);
     std::shared_ptr<const Camera> parseCamera(const Token& kw);
@@ -115,6 +121,8 @@ public:
     std::shared_ptr<const Transform> parseTransformBlock(const Token& kw);
     bool parseTransformModifier(const Token& t, Transform& out); // translate/rotate/scale/matrix/transform
     void skipBlock(const Token& open);      // skip a balanced { } block (directives still run)
+    // The rest of a body left out: to its '}' or, in a map entry, to the entry's ']'.
+    void skipBodyRest(const Token& kw, const Token& open, Punct close);
     void skipUnsupportedItem(const Token& kw); // keyword [args] { ... }
 
     // Bounds the C++ recursion of nested expressions, objects and values, so that hostile

@@ -36,7 +36,7 @@ namespace pencil::sdl {
     X(light_source) X(spotlight) X(point_at) X(radius) X(falloff) X(tightness) X(parallel)              \
     X(shadowless) X(looks_like) X(fade_distance) X(fade_power) X(fade_color) X(fade_colour) X(background)              \
     X(global_settings) X(assumed_gamma) X(max_trace_level) X(adc_bailout) X(ambient_light)              \
-    X(charset) X(ascii) X(utf8) X(sys) X(noise_generator)                                               \
+    X(charset) X(ascii) X(utf8) X(sys) X(noise_generator) X(number_of_waves)                                             \
     X(fog) X(fog_type) X(fog_alt) X(fog_offset) X(turb_depth) X(distance)                               \
     /* objects */                                                                                       \
     X(sphere) X(plane) X(box) X(cylinder) X(cone) X(open) X(quadric) X(union) X(intersection)           \
@@ -48,14 +48,15 @@ namespace pencil::sdl {
     X(texture) X(interior_texture) X(pigment) X(checker) X(finish) X(ambient) X(diffuse) X(brilliance) X(phong)              \
     X(phong_size) X(specular) X(roughness) X(metallic) X(reflection) X(fresnel) X(exponent)             \
     X(conserve_energy) X(emission) X(interior) X(ior) X(material) X(quick_color) X(quick_colour)        \
-    X(reflection_exponent)                                                                              \
-    /* patterns (meaningful only in a pigment or sky_sphere: kw_agate .. kw_sky_sphere) */             \
+    X(reflection_exponent) X(normal)                                                                    \
+    /* patterns (meaningful only in a pigment, normal or sky_sphere: kw_agate .. kw_sky_sphere) */             \
     X(agate) X(bozo) X(brick) X(crackle) X(gradient) X(granite) X(hexagon) X(leopard) X(marble)        \
     X(onion) X(radial) X(spotted) X(wood) X(color_map) X(colour_map) X(pigment_map) X(turbulence)      \
     X(octaves) X(omega) X(lambda) X(frequency) X(phase) X(ramp_wave) X(triangle_wave) X(sine_wave)     \
     X(scallop_wave) X(cubic_wave) X(poly_wave) X(agate_turb) X(brick_size) X(mortar) X(form)           \
     X(metric) X(offset) X(solid) X(wrinkles) X(dents) X(bumps) X(planar) X(spherical) X(cylindrical)    \
-    X(boxed) X(average) X(sky_sphere)
+    X(boxed) X(average) X(ripples) X(waves) X(quilted) X(control0) X(control1) X(bump_size) X(accuracy) \
+    X(slope_map) X(normal_map) X(no_bump_scale) X(sky_sphere)
 
 enum Keyword : std::uint16_t {
 #define PENCIL_KEYWORD_ENUM(name) kw_##name,

@@ -74,6 +74,16 @@ void Interpreter::skipBlock(const Token& open) {
     }
 }
 
+void Interpreter::skipBodyRest(const Token& kw, const Token& open, Punct close) {
+    if (close == Punct::RBrace) return skipBlock(open);
+    for (int depth = 0;;) {
+        Token t = next();
+        if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, open);
+        if (t.is(Punct::LBrace) || t.is(Punct::LBracket)) ++depth;
+        else if ((t.is(Punct::RBrace) || t.is(Punct::RBracket)) && depth-- == 0) return;
+    }
+}
+
 void Interpreter::skipUnsupportedItem(const Token& kw) {
     (void)kw;
     if (lookahead().is(Punct::LBrace)) {
@@ -95,10 +105,10 @@ void record(UnsupportedList& list, Interpreter& in, const Token& t, const std::s
 }
 } // namespace
 
-std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw) {
+std::shared_ptr<const FinishItem> Interpreter::parseFinish(const Token& kw, const Finish* start) {
     Token lb = expect(Punct::LBrace, "after", kw);
     auto f = std::make_shared<FinishItem>();
-    f->value = defaultTexture_->value.finish;
+    f->value = start ? *start : defaultTexture_->value.finish;
     Finish& fin = f->value;
     bool first = true;
     for (;; first = false) {
@@ -223,22 +233,33 @@ std::shared_ptr<const TextureItem> layerTextures(const TextureItem& top, std::sh
         // The result's layers below its top: top's own, then under's top, then under's own.
         TextureItem& owned = const_cast<TextureItem&>(*under);
         std::deque<TextureLayer> below = std::move(owned.value.below);
-        below.push_front(TextureLayer{std::move(owned.value.pigment), std::move(owned.value.finish)});
+        below.push_front(TextureLayer{std::move(owned.value.pigment), std::move(owned.value.finish),
+                                      std::move(owned.value.normal)});
         below.insert(below.begin(), tex->value.below.begin(), tex->value.below.end());
         tex->value.below = std::move(below);
         tex->unsupported.insert(tex->unsupported.end(), std::make_move_iterator(owned.unsupported.begin()),
                                 std::make_move_iterator(owned.unsupported.end()));
         return tex;
     }
-    tex->value.below.push_back(TextureLayer{under->value.pigment, under->value.finish});
+    tex->value.below.push_back(TextureLayer{under->value.pigment, under->value.finish, under->value.normal});
     tex->value.below.insert(tex->value.below.end(), under->value.below.begin(), under->value.below.end());
     tex->unsupported.insert(tex->unsupported.end(), under->unsupported.begin(), under->unsupported.end());
     return tex;
 }
 
 void transformTexture(Texture& texture, const Transform& t) {
+    auto moved = [&](std::shared_ptr<const Normal>& n) {
+        if (!n) return;
+        auto m = std::make_shared<Normal>(*n);
+        m->pattern.transform = m->pattern.transform.then(t);
+        n = std::move(m);
+    };
     texture.pigment.transform = texture.pigment.transform.then(t);
-    for (TextureLayer& l : texture.below) l.pigment.transform = l.pigment.transform.then(t);
+    moved(texture.normal);
+    for (TextureLayer& l : texture.below) {
+        l.pigment.transform = l.pigment.transform.then(t);
+        moved(l.normal);
+    }
 }
 
 std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
@@ -260,9 +281,14 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
             tex->value.pigment = p->value;
             tex->unsupported.insert(tex->unsupported.end(), p->unsupported.begin(), p->unsupported.end());
         } else if (t.is(kw_finish)) {
-            auto f = parseFinish(t);
+            auto f = parseFinish(t, &tex->value.finish);
             tex->value.finish = f->value;
             tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
+        } else if (t.is(kw_normal)) {
+            auto n = parseNormal(t, tex->value.normal.get());
+            // (one with an unsupported part is left out, under --skip-unsupported)
+            if (n->unsupported.empty()) tex->value.normal = std::make_shared<Normal>(n->value);
+            tex->unsupported.insert(tex->unsupported.end(), n->unsupported.begin(), n->unsupported.end());
         } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {
             record(tex->unsupported, *this, t, spelling(t) + " in a texture");
             skipUnsupportedItem(t);
@@ -272,7 +298,7 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
             skipBlock(lb);
             return tex;
         } else {
-            unexpected(t, "pigment, finish, a transform or '}' in the texture");
+            unexpected(t, "pigment, normal, finish, a transform or '}' in the texture");
         }
     }
     return tex;

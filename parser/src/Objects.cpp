@@ -391,10 +391,19 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             break;
         }
         case kw_finish: {
-            auto f = parseFinish(t);
             auto tex = std::make_shared<TextureItem>(node->texture ? *node->texture : *defaultTexture_);
+            auto f = parseFinish(t, &tex->value.finish);
             tex->value.finish = f->value;
             tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
+            node->texture = tex;
+            break;
+        }
+        case kw_normal: {
+            auto tex = std::make_shared<TextureItem>(node->texture ? *node->texture : *defaultTexture_);
+            auto n = parseNormal(t, tex->value.normal.get());
+            // (one with an unsupported part is left out, under --skip-unsupported)
+            if (n->unsupported.empty()) tex->value.normal = std::make_shared<Normal>(n->value);
+            tex->unsupported.insert(tex->unsupported.end(), n->unsupported.begin(), n->unsupported.end());
             node->texture = tex;
             break;
         }

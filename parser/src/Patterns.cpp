@@ -73,16 +73,7 @@ std::shared_ptr<const PigmentItem> Interpreter::parsePigment(const Token& kw) {
 }
 
 void Interpreter::parsePigmentBody(const Token& kw, const Token& open, Punct close, PigmentItem& item) {
-    // The rest of a body left out: to its '}' or, in a map entry, to the entry's ']'.
-    auto skipRest = [&](const Token& from, Punct end) {
-        if (end == Punct::RBrace) return skipBlock(from);
-        for (int depth = 0;;) {
-            Token t = next();
-            if (t.kind == TokenKind::EndOfInput) unclosed(t, kw, from);
-            if (t.is(Punct::LBrace) || t.is(Punct::LBracket)) ++depth;
-            else if ((t.is(Punct::RBrace) || t.is(Punct::RBracket)) && depth-- == 0) return;
-        }
-    };
+    auto skipRest = [&](const Token& from, Punct end) { skipBodyRest(kw, from, end); };
     bool first = true, copied = false; // copied: the item before this one was a pigment identifier
     for (;; first = false) {
         Token t = next();

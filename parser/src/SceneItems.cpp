@@ -341,10 +341,18 @@ void Interpreter::parseGlobalSettings(const Token& kw) {
             s.noiseGenerator = static_cast<int>(v);
             break;
         }
+        case kw_number_of_waves: {
+            // (int) of the value; under 1 POV-Ray warns and takes 1. Capped at a million sources:
+            // each is summed at every hit of a ripples or waves normal.
+            double v = parseFloat();
+            if (!(v >= 1.0)) warning(t, "number_of_waves must be greater than 0; 1 is used");
+            s.numberOfWaves = v >= 1.0 ? static_cast<int>(std::min(v, 1e6)) : 1;
+            break;
+        }
         case kw_unsupported: {
             std::string name = spelling(t);
             // Settings that change nothing for the supported feature set.
-            if (name == "number_of_waves" || name == "max_intersections" || name == "irid_wavelength" ||
+            if (name == "max_intersections" || name == "irid_wavelength" ||
                 name == "hf_gray_16") {
                 skipUnsupportedItem(t);
                 break;

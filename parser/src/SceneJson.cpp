@@ -126,7 +126,8 @@ void writePigmentObject(Json& j, const Pigment& p) {
                                              "wood",   "marble",  "onion",  "radial",  "leopard",
                                              "agate",  "bozo",    "spotted", "granite", "crackle",
                                              "wrinkles", "dents", "bumps", "planar", "spherical",
-                                             "cylindrical", "boxed", "average"};
+                                             "cylindrical", "boxed", "average", "ripples", "waves",
+                                             "quilted"};
         j.field("type", std::string(kNames[static_cast<int>(p.kind)]));
         j.key(p.pigmentMap ? "pigment_map" : "color_map");
         j.begin('[');
@@ -160,6 +161,46 @@ void writePigmentObject(Json& j, const Pigment& p) {
 void writePigment(Json& j, const Pigment& p) {
     j.key("pigment");
     writePigmentObject(j, p);
+}
+
+// A layer's normal perturbation (absent: the surface's own normal).
+void writeNormal(Json& j, const std::shared_ptr<const Normal>& n) {
+    if (!n) return;
+    j.key("normal");
+    j.begin('{');
+    static const char* const kKinds[] = {"slope", "bumps", "dents", "wrinkles", "ripples", "waves", "quilted", "normal_map"};
+    j.field("type", std::string(kKinds[static_cast<int>(n->kind)]));
+    j.field("amount", static_cast<double>(n->amount));
+    j.field("accuracy", static_cast<double>(n->accuracy));
+    j.field("no_bump_scale", n->noBumpScale);
+    if (n->kind == Normal::Kind::Slope || n->kind == Normal::Kind::Map) {
+        j.key("pattern");
+        writePigmentObject(j, n->pattern);
+    } else {
+        j.matrix("transform", n->pattern.transform.matrix);
+    }
+    if (!n->slopeMap.empty()) {
+        j.key("slope_map");
+        j.begin('[');
+        for (const Normal::SlopeEntry& e : n->slopeMap) {
+            j.begin('[');
+            j.value(static_cast<double>(e.value)), j.value(e.height), j.value(e.slope);
+            j.end(']');
+        }
+        j.end(']');
+    }
+    if (!n->normalMap.empty()) {
+        j.key("normal_map");
+        j.begin('[');
+        for (const Normal::MapEntry& e : n->normalMap) {
+            j.begin('{');
+            j.field("value", static_cast<double>(e.value));
+            writeNormal(j, e.normal);
+            j.end('}');
+        }
+        j.end(']');
+    }
+    j.end('}');
 }
 
 void writeFinish(Json& j, const Finish& f) {
@@ -246,6 +287,7 @@ void writeObject(Json& j, const Object& o) {
     j.begin('{');
     if (o.texture) {
         writePigment(j, o.texture->pigment);
+        writeNormal(j, o.texture->normal);
         writeFinish(j, o.texture->finish);
         if (o.texture->layered()) { // the layers under the top one, nearest first
             j.key("layers_below");
@@ -253,6 +295,7 @@ void writeObject(Json& j, const Object& o) {
             for (const TextureLayer& l : o.texture->below) {
                 j.begin('{');
                 writePigment(j, l.pigment);
+                writeNormal(j, l.normal);
                 writeFinish(j, l.finish);
                 j.end('}');
             }
@@ -361,6 +404,7 @@ void writeSceneJson(std::ostream& out, const Scene& scene) {
     else j.null();
     j.field("max_trace_level", static_cast<double>(scene.settings.maxTraceLevel));
     j.field("adc_bailout", scene.settings.adcBailout);
+    j.field("number_of_waves", static_cast<double>(scene.settings.numberOfWaves));
     j.rgb("ambient_light", scene.settings.ambientLight);
     j.colour("background", scene.settings.background);
     if (!scene.settings.fogs.empty()) { // only where the scene has fog: other scenes' JSON stays as it was

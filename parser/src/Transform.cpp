@@ -92,6 +92,13 @@ bool Texture::opaque() const {
     return false;
 }
 
+bool Texture::perturbed() const {
+    if (normal) return true;
+    for (const TextureLayer& l : below)
+        if (l.normal) return true;
+    return false;
+}
+
 const char* keywordOf(ObjectKind kind) {
     switch (kind) {
     case ObjectKind::Sphere: return "sphere";

@@ -50,6 +50,7 @@ using PigmentItem = Item<Pigment>;
 using FinishItem = Item<Finish>;
 using InteriorItem = Item<Interior>;
 using TextureItem = Item<Texture>;
+using NormalItem = Item<Normal>;
 
 // A colour_map or pigment_map while the scene is parsed (declarable).
 struct BlendMap {
@@ -120,7 +121,7 @@ using Value = std::variant<std::monostate, Numeric, std::string, std::shared_ptr
                            std::shared_ptr<const Transform>, std::shared_ptr<const FunctionDef>,
                            std::shared_ptr<const MacroDef>, std::shared_ptr<const Unsupported>,
                            std::shared_ptr<const BlendMapItem>, std::shared_ptr<const SkySphereItem>,
-                           std::shared_ptr<UserFile>>;
+                           std::shared_ptr<UserFile>, std::shared_ptr<const NormalItem>>;
 
 struct ArrayValue {
     std::vector<int> dims;

@@ -127,11 +127,11 @@ TEST_CASE("global settings and background", "[scene]") {
 
 TEST_CASE("unsupported features are errors unless skipped", "[scene][unsupported]") {
     CHECK(errorOf("#version 3.7;\nlathe { linear_spline 2, <0, 0>, <1, 1> }\n").find("test.pov:2:1: error: unsupported feature 'lathe'") == 0);
-    CHECK(errorOf("#version 3.7;\nsphere { 0, 1 normal { bumps 0.5 } }\n")
-              .find("test.pov:2:15: error: unsupported feature 'normal'") == 0);
+    CHECK(errorOf("#version 3.7;\nsphere { 0, 1 normal { facets 0.5 } }\n")
+              .find("test.pov:2:24: error: unsupported feature 'facets in a normal'") == 0);
     ParseOptions skip;
     skip.skipUnsupported = true;
-    auto p = parseText("lathe { linear_spline 2, <0, 0>, <1, 1> }\nsphere { 0, 1 normal { bumps 0.5 } }\n", skip);
+    auto p = parseText("lathe { linear_spline 2, <0, 0>, <1, 1> }\nsphere { 0, 1 normal { facets 0.5 } }\n", skip);
     CHECK(p.scene.objects.size() == 1);
     CHECK(p.output.find("warning: unsupported feature 'lathe' left out") != std::string::npos);
 }

@@ -62,7 +62,7 @@ Colour pigmentAt(const Pigment& pigment, const Vec3& point) {
 }
 
 ExactTracer::ExactTracer(const Scene& scene, const SceneGeometry& geometry)
-    : scene_(scene), geometry_(geometry), fog_(scene) {
+    : scene_(scene), geometry_(geometry), fog_(scene), waves_(scene.settings.numberOfWaves) {
     // Without #version POV-Ray 3.7 behaves as 3.62 (EffectiveLanguageVersion).
     effectiveVersion_ = scene.settings.versionSet ? scene.settings.languageVersion : 3.62;
     const Colour& bg = scene.settings.background;
@@ -217,12 +217,17 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     const Primitive& prim = *hit.primitive;
     if (!prim.texture) return response;
     const Texture& texture = textureSeen(hit, ray);
-    const Vec3 normal = givenNormal ? *givenNormal : facingNormal(hit, ray);
+    const Vec3 rawNormal = givenNormal ? *givenNormal : facingNormal(hit, ray);
     const double adc = scene_.settings.adcBailout;
-    // Shading shared over a set of points is bounded for one layer only.
-    if (uncertainty && texture.layered()) uncertainty->ok = false;
-
-    const double cosIncidence = -ray.direction.dot(normal);
+    // Shading shared over a set of points is bounded for one unperturbed layer only.
+    const bool perturbed = texture.perturbed();
+    if (uncertainty && (texture.layered() || perturbed)) uncertainty->ok = false;
+    // Each layer shades, and reflects, with its own normal, perturbed by its normal pattern
+    // (ComputeLightedTexture); the transmitted ray bends by the top layer's.
+    auto layerNormal = [&](const Normal* n) {
+        return n ? patterns::perturbedNormal(*n, rawNormal, hit.point, waves_) : rawNormal;
+    };
+    const Vec3 normal = layerNormal(texture.normal.get());
     // Relative ior for fresnel reflection: inverted with respect to refraction (ComputeRelativeIOR).
 
     // The layers, top first (ComputeLightedTexture), while enough of them shows through: each
@@ -231,6 +236,7 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     struct LayerReflection {
         Rgb reflec;
         double weight, exponent;
+        Vec3 normal;
     };
     std::array<LayerReflection, 8> reflections;
     int reflectionCount = 0;
@@ -242,11 +248,13 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     for (std::size_t layer = 0; layer < layers && (layer == 0 || trans > adc); ++layer) {
         const Pigment& pigment = layer == 0 ? texture.pigment : texture.below[layer - 1].pigment;
         const Finish& finish = layer == 0 ? texture.finish : texture.below[layer - 1].finish;
+        const Vec3 layerN = layer == 0 || !perturbed ? normal : layerNormal(texture.below[layer - 1].normal.get());
+        const double cosIncidence = -ray.direction.dot(layerN);
         const LayerTerms t = layerTerms(pigment, finish, hit.point, cosIncidence, finish.fresnel ? fresnelIor(prim, interiors) : 1.0);
         const Colour& C = t.pigment;
         const Rgb& reflec = t.reflec;
         if ((reflec != 0.0).any()) {
-            LayerReflection r{reflec, weight * trans * t.reflectionScale, finish.reflectionExponent};
+            LayerReflection r{reflec, weight * trans * t.reflectionScale, finish.reflectionExponent, layerN};
             if (reflectionCount < static_cast<int>(reflections.size())) reflections[reflectionCount++] = r;
             else moreReflections.push_back(r);
         }
@@ -258,7 +266,7 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
             response.pigment = C;
             response.att = att;
         } else {
-            local += lightsAt(hit.point, normal, ray, interiors, hints, C, finish, att, counters, scratch, uncertainty);
+            local += lightsAt(hit.point, layerN, ray, interiors, hints, C, finish, att, counters, scratch, uncertainty);
         }
         if (layer == 0) result = local;
         else result += local * filCol;
@@ -273,7 +281,8 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     bool tir = false;
     if (prim.interior && trans > adc) {
         double w1 = filCol.abs().maxCoeff();
-        SecondaryRay s = refraction(hit.point, ray, normal, prim.interior, weight * w1, level, interiors, counters);
+        SecondaryRay s = refraction(hit.point, ray, normal, prim.interior, weight * w1, level, interiors, counters,
+                                    perturbed ? &rawNormal : nullptr);
         Rgb attCol = Rgb::Ones();
         const Interior* in = prim.interior;
         if (interiors.contains(in) && std::abs(in->fadeDistance) > kEpsilon) attCol = interiorFade(*in, hit.depth);
@@ -282,13 +291,16 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
         response.rays[response.count++] = s;
     }
 
-    // Under total internal reflection the reflection was already traced by the refraction step
-    // (every layer reflects about the top layer's normal). The rays beyond what a response
-    // holds are traced here and added to the surface's own light.
-    if (!tir) {
+    // Under total internal reflection the reflection was already traced by the refraction step,
+    // about the top layer's normal: the layers that reflect about it are skipped (all of them
+    // unless a layer's normal is perturbed otherwise). The rays beyond what a response holds are
+    // traced here and added to the surface's own light.
+    {
         for (int i = 0; i < reflectionCount + static_cast<int>(moreReflections.size()); ++i) {
             const LayerReflection& r = i < reflectionCount ? reflections[i] : moreReflections[i - reflectionCount];
-            SecondaryRay s = reflection(hit.point, ray, normal, r.weight, level, interiors, counters);
+            if (tir && (r.normal - normal).cwiseAbs().maxCoeff() <= kEpsilon) continue;
+            SecondaryRay s = reflection(hit.point, ray, r.normal, r.weight, level, interiors, counters,
+                                        perturbed ? &rawNormal : nullptr);
             s.coefficient = r.reflec;
             s.exponent = r.exponent;
             if (response.count < static_cast<int>(response.rays.size())) {
@@ -507,11 +519,21 @@ bool ExactTracer::shadow(const Vec3& point, const Vec3& toLight, double distance
 }
 
 SecondaryRay ExactTracer::reflection(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
-                                     const InteriorStack& interiors, RayCounters& counters) const {
+                                     const InteriorStack& interiors, RayCounters& counters, const Vec3* raw) const {
     ++counters.reflection;
     SecondaryRay s;
     s.kind = SecondaryRay::Kind::Reflection;
-    s.ray = Ray{point, (ray.direction - 2.0 * ray.direction.dot(normal) * normal).normalized()};
+    Vec3 d = ray.direction - 2.0 * ray.direction.dot(normal) * normal;
+    if (raw) {
+        // A perturbed normal may send the ray into the surface: mirrored about the raw normal
+        // instead where it already reflects behind the perturbed one, else reflected back out.
+        const double n = d.dot(*raw);
+        if (n < 0.0) {
+            if (d.dot(normal) < 0.0) d = ray.direction - 2.0 * ray.direction.dot(*raw) * *raw;
+            else d += -2.0 * n * *raw;
+        }
+    }
+    s.ray = Ray{point, d.normalized()};
     s.weight = weight;
     s.level = level;
     s.interiors = interiors;
@@ -520,7 +542,7 @@ SecondaryRay ExactTracer::reflection(const Vec3& point, const Ray& ray, const Ve
 
 SecondaryRay ExactTracer::refraction(const Vec3& point, const Ray& ray, const Vec3& normal, const Interior* interior,
                                      double weight, int level, const InteriorStack& interiors,
-                                     RayCounters& counters) const {
+                                     RayCounters& counters, const Vec3* raw) const {
     // The interior stack decides the relative ior: nested objects count as outside their
     // containers, overlaps belong to the object met last (ComputeRefraction).
     InteriorStack next = interiors;
@@ -548,10 +570,15 @@ SecondaryRay ExactTracer::refraction(const Vec3& point, const Ray& ray, const Ve
         s.interiors = next;
         return s;
     }
-    double n = -ray.direction.dot(normal); // normal faces the ray, so n >= 0
+    // The normal faces the ray unless a perturbation turned it away; then the refraction is
+    // about its opposite.
+    double n = ray.direction.dot(normal);
+    Vec3 local = normal;
+    if (n <= 0.0) n = -n;
+    else local = -normal;
     double t = 1.0 + ior * ior * (n * n - 1.0);
     if (t < 0.0) {
-        SecondaryRay s = reflection(point, ray, normal, weight, level, interiors, counters);
+        SecondaryRay s = reflection(point, ray, normal, weight, level, interiors, counters, raw);
         s.kind = SecondaryRay::Kind::InternalReflection;
         return s;
     }
@@ -559,7 +586,7 @@ SecondaryRay ExactTracer::refraction(const Vec3& point, const Ray& ray, const Ve
     ++counters.refraction;
     SecondaryRay s;
     s.kind = SecondaryRay::Kind::Refraction;
-    s.ray = Ray{point, ior * ray.direction + t * normal};
+    s.ray = Ray{point, ior * ray.direction + t * local};
     s.weight = weight;
     s.level = level;
     s.interiors = next;

@@ -4,6 +4,7 @@
 // through filter/transmit; reflection (plain, falloff, fresnel, metallic, exponent,
 // conserve_energy); refraction with the interior stack, total internal reflection and fade.
 #include "Fog.h"
+#include "NormalPattern.h"
 #include "Pattern.h"
 #include "SceneGeometry.h"
 #include "ShadingBound.h"
@@ -180,6 +181,7 @@ private:
     Rgb background_;
     SceneFog fog_;
     std::vector<SpotCosines> spotCones_; // by light
+    patterns::WaveSources waves_;        // of ripples and waves
 
     Rgb shade(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
               RayCounters& counters, std::vector<Hit>& scratch) const;
@@ -190,11 +192,14 @@ private:
                           const Vec3& normal, const Ray& eye, const InteriorStack& interiors, const Colour& pigment,
                           const Finish& finish, double att, RayCounters& counters, std::vector<Hit>& scratch,
                           pencils::ShadingUncertainty* uncertainty) const;
+    // The mirror ray about `normal`; with a perturbed normal, `raw` (the surface's facing
+    // normal) keeps it off the surface (ComputeReflection).
     SecondaryRay reflection(const Vec3& point, const Ray& ray, const Vec3& normal, double weight, int level,
-                            const InteriorStack& interiors, RayCounters& counters) const;
+                            const InteriorStack& interiors, RayCounters& counters, const Vec3* raw = nullptr) const;
     // The refracted (or continued, or under total internal reflection the mirror) ray.
     SecondaryRay refraction(const Vec3& point, const Ray& ray, const Vec3& normal, const Interior* interior,
-                            double weight, int level, const InteriorStack& interiors, RayCounters& counters) const;
+                            double weight, int level, const InteriorStack& interiors, RayCounters& counters,
+                            const Vec3* raw = nullptr) const;
 };
 
 // The facing shading normal at a hit (inverse flag applied, turned towards the ray).

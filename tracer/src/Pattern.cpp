@@ -225,9 +225,14 @@ double rawPattern(const Pigment& pg, const Vec3& p) {
     case K::Cylindrical: return clipDensity(std::sqrt(p.x() * p.x() + p.z() * p.z()));
     case K::Boxed: return clipDensity(std::max(std::abs(p.x()), std::max(std::abs(p.y()), std::abs(p.z()))));
     case K::Average: return 0.0; // not a pattern: averaged in pigmentColour
+    case K::Ripples:
+    case K::Waves:
+    case K::Quilted: return 0.0; // only in normals, which displace the normal themselves (NormalPattern)
     }
     return 0.0;
 }
+
+} // namespace
 
 // Warp_EPoint: the inverse transform, then the classic turbulence (which marble and wood
 // apply inside their own pattern instead).
@@ -240,6 +245,8 @@ Vec3 warp(const Pigment& pg, const Vec3& point) {
     }
     return p;
 }
+
+namespace {
 
 Colour mix(const Colour& a, const Colour& b, double f) {
     return Colour{a.red + f * (b.red - a.red), a.green + f * (b.green - a.green), a.blue + f * (b.blue - a.blue),
@@ -282,17 +289,7 @@ Colour pigmentColour(const Pigment& pg, const Vec3& point) {
     }
     if (pg.map.empty()) return pg.checker[patternValue(pg, p) != 0.0 ? 1 : 0];
     const double value = patternValue(pg, p);
-    // Search_Blend_Map: the first entry at or above the value, and the one before it.
-    const BlendEntry* first = pg.map.data();
-    const BlendEntry* last = first + pg.map.size() - 1;
-    const BlendEntry *prev, *cur;
-    if (value >= last->value) {
-        prev = cur = last;
-    } else {
-        prev = cur = first;
-        while (value > cur->value) prev = cur++;
-    }
-    if (value == cur->value) prev = cur;
+    const auto [prev, cur] = searchBlendMap(pg.map, value);
     auto colourOf = [&](const BlendEntry& e) { return e.pigment ? pigmentColour(*e.pigment, p) : e.colour; };
     const Colour c = colourOf(*cur);
     if (prev == cur) return c;

@@ -155,7 +155,16 @@ bool outsideSpotCone(const LightSource& light, const Vec3& centre, double radius
 // One texture layer, seen from either side: the only textures whose shading pencil mode bounds
 // or models (the layers' reflections and transparency, and an interior texture, are left to
 // exact shading).
-bool oneLayer(const Primitive& p) { return p.texture && !p.texture->layered() && !p.insideTexture; }
+// (A perturbed normal is not the surface's: its rays are hit and shaded exactly as well.)
+bool oneLayer(const Primitive& p) {
+    return p.texture && !p.texture->layered() && !p.insideTexture && !p.texture->normal;
+}
+
+// Whether some texture of the surface perturbs its normal: then the facing normal tells
+// neither which lights a point turns away from nor whether it shadows itself.
+bool perturbed(const Primitive& p) {
+    return (p.texture && p.texture->perturbed()) || (p.insideTexture && p.insideTexture->perturbed());
+}
 
 // A surface that sends no rays on: no reflection and nothing to see through.
 bool sendsNoRays(const Primitive& p) {
@@ -772,6 +781,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
             if (state[i]) radius = std::max(radius, (hits[i].point - centre).norm() + (state[i] == 2 ? predicted[i].pointError : 0.0));
         radius = radius * (1.0 + 1e-9) + 1e-12;
         const bool outside = seenFromOutside(surface, rays, hits, state);
+        const bool bumpy = perturbed(surface);
         std::vector<double>& precision = f.precision;
         precision.assign(n, INFINITY);
         if (outside)
@@ -799,7 +809,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
             };
             // Behind the surface at every point (under POV-Ray's epsilon, where the shading
             // skips the light before any shadow ray): it gives nothing to this pencil.
-            if (li < 64) {
+            if (li < 64 && !bumpy) {
                 bool behind = true;
                 for (std::size_t i = 0; i < n && behind; ++i) {
                     if (!state[i]) continue;
@@ -830,7 +840,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                 // A convex surface seen from outside does not shadow its own lit side, where the
                 // exact hits are precise enough that a shadow ray cannot meet it again beyond
                 // the shadow tolerance (points with n.L under POV-Ray's epsilon cast none).
-                bool selfClear = outside;
+                bool selfClear = outside && !bumpy;
                 for (std::size_t i = 0; i < n && selfClear; ++i) {
                     if (!state[i]) continue;
                     double spread;

@@ -74,7 +74,9 @@ struct Pigment {
     enum class Kind {
         Solid, Checker, Brick, Hexagon, Gradient, Wood, Marble, Onion, Radial, Leopard, Agate, Bozo,
         Spotted, Granite, Crackle, Wrinkles, Dents, Bumps, Planar, Spherical, Cylindrical, Boxed,
-        Average // the pigment_map's pigments averaged with the entries' weights
+        Average, // the pigment_map's pigments averaged with the entries' weights
+        // The normal-only patterns without a pigment form here (Normal::pattern's kind for them)
+        Ripples, Waves, Quilted
     };
     enum class Wave { Ramp, Triangle, Sine, Scallop, Cubic, Poly };
     Kind kind = Kind::Solid;
@@ -136,20 +138,53 @@ struct Interior {
     Rgb fadeColour = Rgb::Zero();
 };
 
+// normal { pattern [amount] modifiers }: how a texture layer perturbs the surface normal
+// (POV-Ray's TNORMAL; normal.cpp Perturb_Normal). The normal-only patterns displace the normal
+// by a vector of their own; any other pattern tilts it along its slope, sampled at four points
+// of a tetrahedron `accuracy` apart (through the slope_map when there is one); a normal_map
+// blends the normals of its entries by the pattern's value.
+struct Normal {
+    enum class Kind { Slope, Bumps, Dents, Wrinkles, Ripples, Waves, Quilted, Map };
+    Kind kind = Kind::Slope;
+    // The pattern: its kind (Slope, Map), transform, turbulence, noise generator, frequency,
+    // phase and wave. Its colour map is unused.
+    Pigment pattern;
+    // bump_size (or the number after the pattern), accuracy and quilted's control points:
+    // single precision, as POV-Ray keeps them.
+    float amount = 0.5f, accuracy = 0.02f;
+    float control0 = 1.0f, control1 = 1.0f;
+    bool noBumpScale = false; // no_bump_scale: the normal is not rescaled by the transforms
+    // slope_map { [value, <height, slope>] }: the pattern's value mapped through Hermite cubics.
+    struct SlopeEntry {
+        float value = 0.0f;
+        double height = 0.0, slope = 0.0;
+    };
+    std::vector<SlopeEntry> slopeMap;
+    struct MapEntry {
+        float value = 0.0f;
+        std::shared_ptr<const Normal> normal;
+    };
+    std::vector<MapEntry> normalMap; // Kind::Map
+};
+
 // One layer of a layered texture under its top layer.
 struct TextureLayer {
     Pigment pigment;
     Finish finish;
+    std::shared_ptr<const Normal> normal; // null: the surface's own normal
 };
 
 struct Texture {
     Pigment pigment; // the top (or only) layer
     Finish finish;
+    std::shared_ptr<const Normal> normal; // the top layer's; null: the surface's own normal
     // A layered texture (several texture blocks on one object or in one declaration, the last
     // written on top): the layers under the top one, the nearest to it first. A deque: each
     // texture block written goes on top, so the parser adds layers at the front.
     std::deque<TextureLayer> below;
     bool layered() const { return !below.empty(); }
+    // Whether some layer perturbs the normal.
+    bool perturbed() const;
     // POV-Ray's Test_Opacity: opaque when any layer's pigment has no filter or transmit.
     bool opaque() const;
 };
@@ -292,6 +327,7 @@ struct Settings {
     std::optional<SkySphere> skySphere;
     // global_settings { noise_generator }; pigments without their own take it when parsed.
     int noiseGenerator = 2;
+    int numberOfWaves = 10; // global_settings { number_of_waves }: the sources of ripples and waves
     std::vector<Fog> fogs; // in the order of the scene file
 };
 
