@@ -591,10 +591,7 @@ void Interpreter::directiveDefault(const Token& d) {
             defaultTexture_ = tex;
         } else if (t.is(kw_normal)) {
             auto tex = std::make_shared<TextureItem>(*defaultTexture_);
-            auto n = parseNormal(t, tex->value.normal.get());
-            // (one with an unsupported part is left out, under --skip-unsupported)
-            if (n->unsupported.empty()) tex->value.normal = std::make_shared<Normal>(n->value);
-            tex->unsupported.insert(tex->unsupported.end(), n->unsupported.begin(), n->unsupported.end());
+            parseNormalInto(t, *tex);
             defaultTexture_ = tex;
         } else if (t.kind == TokenKind::Keyword && (outsidePigment(t.keyword) == kw_unsupported)) {
             unsupported(t, spelling(t) + " in #default");

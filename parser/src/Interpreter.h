@@ -111,6 +111,8 @@ public:
     // normal { }: `start` is the normal it modifies (a texture's own), else the default's.
     std::shared_ptr<const NormalItem> parseNormal(const Token& kw, const Normal* start);
     void parseNormalBody(const Token& kw, const Token& open, Punct close, NormalItem& item);
+    // normal { } written in a texture, on an object or in #default: changes tex's normal.
+    void parseNormalInto(const Token& kw, TextureItem& tex);
     // finish { }: `start` is the finish it modifies (a texture's own: POV-Ray's Parse_Finish
     // changes the texture's finish in place), else the default texture's.
     std::shared_ptr<const FinishItem> parseFinish(const Token& kw, const Finish* start = nullptr);

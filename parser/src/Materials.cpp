@@ -285,10 +285,7 @@ std::shared_ptr<const TextureItem> Interpreter::parseTexture(const Token& kw) {
             tex->value.finish = f->value;
             tex->unsupported.insert(tex->unsupported.end(), f->unsupported.begin(), f->unsupported.end());
         } else if (t.is(kw_normal)) {
-            auto n = parseNormal(t, tex->value.normal.get());
-            // (one with an unsupported part is left out, under --skip-unsupported)
-            if (n->unsupported.empty()) tex->value.normal = std::make_shared<Normal>(n->value);
-            tex->unsupported.insert(tex->unsupported.end(), n->unsupported.begin(), n->unsupported.end());
+            parseNormalInto(t, *tex);
         } else if (t.kind == TokenKind::Keyword && outsidePigment(t.keyword) == kw_unsupported) {
             record(tex->unsupported, *this, t, spelling(t) + " in a texture");
             skipUnsupportedItem(t);

@@ -47,11 +47,35 @@ std::shared_ptr<const NormalItem> Interpreter::parseNormal(const Token& kw, cons
     return item;
 }
 
+void Interpreter::parseNormalInto(const Token& kw, TextureItem& tex) {
+    auto n = parseNormal(kw, tex.value.normal.get());
+    // (one with an unsupported part is left out, under --skip-unsupported)
+    if (n->unsupported.empty()) tex.value.normal = std::make_shared<Normal>(n->value);
+    tex.unsupported.insert(tex.unsupported.end(), n->unsupported.begin(), n->unsupported.end());
+}
+
 void Interpreter::parseNormalBody(const Token& kw, const Token& open, Punct close, NormalItem& item) {
     using K = Normal::Kind;
     using P = Pigment::Kind;
     Normal& n = item.value;
     auto skipRest = [&]() { skipBodyRest(kw, open, close); };
+    // The entries of a slope_map or normal_map: '[' value [,] ... ']' each, one to 256 of them;
+    // `entry` parses what follows the value (given the entry's '[').
+    auto parseMap = [&](const Token& map, const std::string& name, auto&& entry) {
+        Token lb = expect(Punct::LBrace, "after", map);
+        std::size_t count = 0;
+        for (;; ++count) {
+            Token e = next();
+            if (e.is(Punct::RBrace)) break;
+            if (e.kind == TokenKind::EndOfInput) unclosed(e, map, lb);
+            if (!e.is(Punct::LBracket)) unexpected(e, ("'[' (a " + name + " entry) or '}'").c_str());
+            if (count >= 256) error(e, "too many entries in the " + name + " (the maximum is 256)");
+            const float value = static_cast<float>(parseFloat());
+            accept(Punct::Comma);
+            entry(e, value);
+        }
+        if (count == 0) error(map, "a " + name + " needs at least one entry");
+    };
     Token t = next();
     // [normal_id]
     if (t.kind == TokenKind::Identifier) {
@@ -133,25 +157,12 @@ void Interpreter::parseNormalBody(const Token& kw, const Token& open, Punct clos
         }
         case kw_slope_map: {
             // (The normal-only patterns have no value to map: POV-Ray takes and ignores it.)
-            Token lb = expect(Punct::LBrace, "after", t);
             n.slopeMap.clear();
-            for (;;) {
-                Token e = next();
-                if (e.is(Punct::RBrace)) break;
-                if (e.kind == TokenKind::EndOfInput) unclosed(e, t, lb);
-                if (!e.is(Punct::LBracket)) unexpected(e, "'[' (a slope_map entry) or '}'");
-                if (n.slopeMap.size() >= 256)
-                    error(e, "too many entries in the slope_map (the maximum is 256)");
-                Normal::SlopeEntry s;
-                s.value = static_cast<float>(parseFloat());
-                accept(Punct::Comma);
+            parseMap(t, "slope_map", [&](const Token&, float value) {
                 Numeric v = parseExpression(); // <height, slope>; a float stands for both
-                s.height = v.v[0];
-                s.slope = v.size == 1 ? v.v[0] : v.v[1];
+                n.slopeMap.push_back(Normal::SlopeEntry{value, v.v[0], v.size == 1 ? v.v[0] : v.v[1]});
                 expect(Punct::RBracket, "to close the slope_map entry");
-                n.slopeMap.push_back(s);
-            }
-            if (n.slopeMap.empty()) error(t, "a slope_map needs at least one entry");
+            });
             continue;
         }
         case kw_normal_map: {
@@ -161,28 +172,16 @@ void Interpreter::parseNormalBody(const Token& kw, const Token& open, Punct clos
                 return;
             }
             if (pattern.value.kind == P::Solid) error(t, "normal_map needs a pattern before it");
-            Token lb = expect(Punct::LBrace, "after", t);
             n.normalMap.clear();
-            for (;;) {
-                Token e = next();
-                if (e.is(Punct::RBrace)) break;
-                if (e.kind == TokenKind::EndOfInput) unclosed(e, t, lb);
-                if (!e.is(Punct::LBracket)) unexpected(e, "'[' (a normal_map entry) or '}'");
-                if (n.normalMap.size() >= 256)
-                    error(e, "too many entries in the normal_map (the maximum is 256)");
-                Normal::MapEntry m;
-                m.value = static_cast<float>(parseFloat());
-                accept(Punct::Comma);
+            parseMap(t, "normal_map", [&](const Token& open, float value) {
                 // The entry is a normal body closed by ']', from the default texture's normal.
                 NormalItem sub;
                 if (defaultTexture_->value.normal) sub.value = *defaultTexture_->value.normal;
-                parseNormalBody(t, e, Punct::RBracket, sub);
+                parseNormalBody(t, open, Punct::RBracket, sub);
                 auto& u = item.unsupported;
                 u.insert(u.end(), sub.unsupported.begin(), sub.unsupported.end());
-                m.normal = std::make_shared<Normal>(sub.value);
-                n.normalMap.push_back(m);
-            }
-            if (n.normalMap.empty()) error(t, "a normal_map needs at least one entry");
+                n.normalMap.push_back(Normal::MapEntry{value, std::make_shared<Normal>(sub.value)});
+            });
             n.kind = K::Map;
             continue;
         }

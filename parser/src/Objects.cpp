@@ -400,10 +400,7 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
         }
         case kw_normal: {
             auto tex = std::make_shared<TextureItem>(node->texture ? *node->texture : *defaultTexture_);
-            auto n = parseNormal(t, tex->value.normal.get());
-            // (one with an unsupported part is left out, under --skip-unsupported)
-            if (n->unsupported.empty()) tex->value.normal = std::make_shared<Normal>(n->value);
-            tex->unsupported.insert(tex->unsupported.end(), n->unsupported.begin(), n->unsupported.end());
+            parseNormalInto(t, *tex);
             node->texture = tex;
             break;
         }

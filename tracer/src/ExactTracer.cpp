@@ -295,21 +295,19 @@ SurfaceResponse ExactTracer::respond(const Hit& hit, const Ray& ray, double weig
     // about the top layer's normal: the layers that reflect about it are skipped (all of them
     // unless a layer's normal is perturbed otherwise). The rays beyond what a response holds are
     // traced here and added to the surface's own light.
-    {
-        for (int i = 0; i < reflectionCount + static_cast<int>(moreReflections.size()); ++i) {
-            const LayerReflection& r = i < reflectionCount ? reflections[i] : moreReflections[i - reflectionCount];
-            if (tir && (r.normal - normal).cwiseAbs().maxCoeff() <= kEpsilon) continue;
-            SecondaryRay s = reflection(hit.point, ray, r.normal, r.weight, level, interiors, counters,
-                                        perturbed ? &rawNormal : nullptr);
-            s.coefficient = r.reflec;
-            s.exponent = r.exponent;
-            if (response.count < static_cast<int>(response.rays.size())) {
-                response.rays[response.count++] = s;
-            } else {
-                if (uncertainty) uncertainty->ok = false;
-                result += term(s.coefficient, s.exponent,
-                               trace(s.ray, s.weight, s.level, s.interiors, s.continued, counters, scratch));
-            }
+    for (int i = 0; i < reflectionCount + static_cast<int>(moreReflections.size()); ++i) {
+        const LayerReflection& r = i < reflectionCount ? reflections[i] : moreReflections[i - reflectionCount];
+        if (tir && (r.normal - normal).cwiseAbs().maxCoeff() <= kEpsilon) continue;
+        SecondaryRay s = reflection(hit.point, ray, r.normal, r.weight, level, interiors, counters,
+                                    perturbed ? &rawNormal : nullptr);
+        s.coefficient = r.reflec;
+        s.exponent = r.exponent;
+        if (response.count < static_cast<int>(response.rays.size())) {
+            response.rays[response.count++] = s;
+        } else {
+            if (uncertainty) uncertainty->ok = false;
+            result += term(s.coefficient, s.exponent,
+                           trace(s.ray, s.weight, s.level, s.interiors, s.continued, counters, scratch));
         }
     }
     response.local = result;
