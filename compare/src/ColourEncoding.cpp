@@ -29,6 +29,22 @@ SrgbQuantiser::SrgbQuantiser(unsigned maxValue) : maxValue_(maxValue), least_(ma
         while (v > least_[k - 1] && level(std::nextafter(v, -1.0f)) >= k) v = std::nextafter(v, -1.0f);
         least_[k] = v;
     }
+    // The buckets, from the power of two at or below least_[1] (every float under it gives 0) up
+    // to 1.0 (a power of two too, so the range is a whole number of buckets).
+    std::uint32_t one;
+    const float oneF = 1.0f;
+    std::memcpy(&one, &oneF, sizeof one);
+    std::memcpy(&lowBits_, &least_[1], sizeof lowBits_);
+    lowBits_ &= 0xff800000u; // the exponent alone: the power of two
+    const std::size_t buckets = (one - lowBits_) >> kBucketShift;
+    first_.resize(buckets + 1);
+    for (std::size_t b = 0; b < buckets; ++b) {
+        const std::uint32_t bits = lowBits_ + static_cast<std::uint32_t>(b << kBucketShift);
+        float v;
+        std::memcpy(&v, &bits, sizeof v);
+        first_[b] = static_cast<std::uint16_t>(std::upper_bound(least_.begin(), least_.end(), v) - least_.begin() - 1);
+    }
+    first_[buckets] = static_cast<std::uint16_t>(maxValue);
 }
 
 const SrgbQuantiser& SrgbQuantiser::forMax(unsigned maxValue) {

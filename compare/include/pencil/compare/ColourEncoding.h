@@ -3,6 +3,8 @@
 // pixel-exact agreement: POV-Ray encodes in float).
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace pencil {
@@ -21,22 +23,37 @@ inline unsigned quantise(float v, unsigned maxValue) {
 // fraction of the cost (the power per sample was most of a PNG's writing time). The composite
 // never decreases with v (checked over every float in [0, 1] at both depths), so its value is
 // the number of levels whose least input is at or below v: a search of a table of those
-// least inputs, built once per depth from the encoding itself. NaN gives 0.
+// least inputs, built once per depth from the encoding itself. A search of all 65536 entries
+// (256 KiB) missed the cache at nearly every step and was a sixth of a 1280x960 render's time;
+// so the search starts from buckets of 2^13 consecutive float bit patterns (a 1/1024 octave),
+// which each hold at most about 30 levels: one small table read, then a few steps within one or
+// two cache lines of the least inputs. NaN gives 0.
 class SrgbQuantiser {
 public:
     static const SrgbQuantiser& forMax(unsigned maxValue);
     unsigned operator()(float v) const {
         if (!(v > 0.0f)) return 0;
-        unsigned k = 0; // the largest k with least_[k] <= v; least_[0] = 0 and 0 < v
-        for (unsigned step = (maxValue_ + 1) / 2; step; step >>= 1)
-            if (least_[k + step] <= v) k += step;
-        return k;
+        if (v >= 1.0f) return maxValue_;
+        std::uint32_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        if (bits < lowBits_) return 0; // below the power of two under least_[1]
+        const std::size_t b = (bits - lowBits_) >> kBucketShift;
+        unsigned lo = first_[b], hi = first_[b + 1]; // least_[lo] <= v < least_[hi + 1]
+        while (lo < hi) {
+            const unsigned mid = (lo + hi + 1) / 2;
+            if (least_[mid] <= v) lo = mid;
+            else hi = mid - 1;
+        }
+        return lo;
     }
 
 private:
+    static constexpr unsigned kBucketShift = 13;
     explicit SrgbQuantiser(unsigned maxValue);
     unsigned maxValue_;
-    std::vector<float> least_; // least_[k]: the least float with quantise(srgbEncode(.)) >= k
+    std::vector<float> least_;           // least_[k]: the least float with quantise(srgbEncode(.)) >= k
+    std::uint32_t lowBits_ = 0;          // bit pattern of the largest power of two <= least_[1]
+    std::vector<std::uint16_t> first_;   // first_[b]: the level at bucket b's least float; then maxValue
 };
 
 } // namespace pencil
