@@ -14,8 +14,10 @@ add_library(pencil_parser
   src/SceneItems.cpp
   src/SceneJson.cpp
   src/Strings.cpp
+  src/Text.cpp
   src/TokenStream.cpp
   src/Transform.cpp
+  src/TrueTypeFont.cpp
 )
 target_include_directories(pencil_parser PUBLIC include PRIVATE src)
 target_link_libraries(pencil_parser PUBLIC Eigen3::Eigen)

@@ -16,6 +16,7 @@ add_executable(unit_tests
   unit/PencilTest.cpp
   unit/LinearLightingTest.cpp
   unit/CompareTest.cpp
+  unit/TrueTypeFontTest.cpp
 )
 target_link_libraries(unit_tests PRIVATE pencil_parser pencil_tracer pencil_compare Catch2::Catch2 TBB::tbb)
 # White-box tests of the lexer use the parser's private headers.

@@ -3,6 +3,7 @@ add_library(pencil_tracer
   src/CameraRay.cpp
   src/ExactTracer.cpp
   src/Fog.cpp
+  src/GlyphShape.cpp
   src/Noise.cpp
   src/NormalPattern.cpp
   src/Pattern.cpp

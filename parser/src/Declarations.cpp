@@ -273,6 +273,7 @@ bool isObjectKeyword(Keyword k) {
     case kw_cylinder:
     case kw_cone:
     case kw_torus:
+    case kw_text:
     case kw_disc:
     case kw_cubic:
     case kw_quartic:

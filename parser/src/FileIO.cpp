@@ -66,6 +66,10 @@ std::string formatG(double v) {
 bool Interpreter::readPermitted(const std::string& path) const {
     fs::path file = resolved(path);
     if (writePermitted(file)) return true;
+    // Debian links POV-Ray's fonts into its include folder from /usr/share/fonts: a file named
+    // in that folder (a system folder) is readable wherever its link leads.
+    std::error_code ec;
+    if (under(fs::absolute(path, ec).lexically_normal(), kPovrayInclude)) return true;
     std::vector<fs::path> dirs = {kPovrayInclude, "/usr/share/doc/povray/examples", "/etc/povray"};
     if (const char* home = std::getenv("HOME"); home && *home) dirs.emplace_back(home);
     for (const auto& d : options_.includeDirs) dirs.emplace_back(d);
@@ -91,6 +95,40 @@ void Interpreter::closeUserFile(const Token& ident) {
     scopes_.unbindInnermost(ident.symbol); // the file's own (global) binding: see userFile()
 }
 
+std::string Interpreter::findFileToRead(const Token& at, const std::string& given, const std::string& what,
+                                        const std::vector<std::string>& extensions) {
+    // POV-Ray's Locate_File: as given, then beside the current file, in each library path and
+    // POV-Ray's include folder; at each place the name itself, then with each extension.
+    std::vector<std::string> searched;
+    std::string found;
+    auto tryPath = [&](const fs::path& p, const std::string& shown) {
+        std::error_code ec;
+        if (found.empty() && fs::is_regular_file(p, ec)) found = p.lexically_normal().string();
+        for (const auto& e : extensions)
+            if (found.empty() && fs::is_regular_file(fs::path(p.string() + e), ec))
+                found = fs::path(p.string() + e).lexically_normal().string();
+        searched.push_back(shown);
+    };
+    if (fs::path(given).is_absolute()) {
+        tryPath(given, "(absolute path)");
+    } else {
+        tryPath(given, ".");
+        std::string here = fs::path(sources_.file(frames_.back().file).path).parent_path().string();
+        if (!here.empty()) tryPath(fs::path(here) / given, here);
+        for (const auto& dir : options_.includeDirs) tryPath(fs::path(dir) / given, dir);
+        if (options_.standardIncludes) tryPath(fs::path(kPovrayInclude) / given, kPovrayInclude);
+    }
+    if (found.empty()) {
+        std::string list;
+        for (const auto& s : searched) list += (list.empty() ? "" : ", ") + s;
+        error(at, "cannot find " + what + " \"" + given + "\" to read (searched: " + list + ")");
+    }
+    if (!readPermitted(found))
+        error(at, "reading \"" + found + "\" is not permitted (POV-Ray's file access policy: the working "
+                  "directory, /tmp, the include folders, the scene's folder and $HOME)");
+    return found;
+}
+
 void Interpreter::directiveFopen(const Token& d) {
     Token name = rawNext();
     if (name.kind == TokenKind::Keyword)
@@ -107,30 +145,7 @@ void Interpreter::directiveFopen(const Token& d) {
     Token mode = next();
     auto f = std::make_shared<UserFile>();
     if (mode.is(kw_read)) {
-        std::vector<std::string> searched;
-        std::string found;
-        auto tryPath = [&](const fs::path& p, const std::string& shown) {
-            std::error_code ec;
-            if (found.empty() && fs::is_regular_file(p, ec)) found = p.lexically_normal().string();
-            searched.push_back(shown);
-        };
-        if (fs::path(given).is_absolute()) {
-            tryPath(given, "(absolute path)");
-        } else {
-            tryPath(given, ".");
-            std::string here = fs::path(sources_.file(frames_.back().file).path).parent_path().string();
-            if (!here.empty()) tryPath(fs::path(here) / given, here);
-            for (const auto& dir : options_.includeDirs) tryPath(fs::path(dir) / given, dir);
-            if (options_.standardIncludes) tryPath(fs::path(kPovrayInclude) / given, kPovrayInclude);
-        }
-        if (found.empty()) {
-            std::string list;
-            for (const auto& s : searched) list += (list.empty() ? "" : ", ") + s;
-            error(nameAt, "cannot find the file \"" + given + "\" to read (searched: " + list + ")");
-        }
-        if (!readPermitted(found))
-            error(nameAt, "reading \"" + found + "\" is not permitted (POV-Ray's file access policy: the working "
-                          "directory, /tmp, the include folders, the scene's folder and $HOME)");
+        const std::string found = findFileToRead(nameAt, given, "the file", {});
         std::error_code ec;
         auto size = fs::file_size(found, ec);
         if (ec || size > options_.maxFileBytes - std::min(fileBytes_, options_.maxFileBytes))

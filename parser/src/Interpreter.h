@@ -95,6 +95,7 @@ public:
 
     // ---- scene items (SceneItems.cpp, Objects.cpp, Materials.cpp) ----
     std::shared_ptr<ObjectNode> parseObject(const Token& keyword);
+    TextShape parseTextShape(const Token& kw, ObjectNode& node); // text { ttf "font", "string", depth, <offset> ... (Text.cpp)
     bool isObjectStart(const Token& t);
     std::shared_ptr<const TextureItem> parseTexture(const Token& kw);
     std::shared_ptr<const PigmentItem> parsePigment(const Token& kw);
@@ -239,6 +240,10 @@ private:
     std::shared_ptr<UserFile> userFile(const Token& ident, const char* directive);
     void closeUserFile(const Token& ident);
     bool readPermitted(const std::string& path) const;
+    // A file to read, found as POV-Ray's Locate_File finds it (the name, then with each of
+    // `extensions`) and allowed by its file access policy; else a located error naming `what`.
+    std::string findFileToRead(const Token& at, const std::string& given, const std::string& what,
+                               const std::vector<std::string>& extensions);
     bool parseCondition(const Token& d); // "(expr)" -> truth
     // The condition of #if/#elseif/#while or the value of #switch/#case, under a HeaderGuard.
     Numeric directiveExpression();
@@ -294,6 +299,7 @@ private:
     std::size_t objectsFrozen_ = 0;
     int includeDepth_ = 0;
     double languageVersion_ = 3.7; // what `version` reads before any #version
+    int stringEncoding_ = 0; // global_settings { charset }: 0 ascii (POV-Ray's default), 1 utf8, 2 sys
     bool versionSet_ = false;
     std::uint64_t fileBytes_ = 0; // read and written by user file I/O, all files together
     Token eofToken_;

@@ -41,7 +41,7 @@ namespace pencil::sdl {
     /* objects */                                                                                       \
     X(sphere) X(plane) X(box) X(cylinder) X(cone) X(open) X(quadric) X(union) X(intersection)           \
     X(difference) X(merge) X(object) X(clipped_by) X(bounded_by) X(inverse) X(hollow) X(no_shadow)       \
-    X(split_union) X(sturm) X(torus) X(disc) X(cubic) X(quartic) X(poly)                                                                             \
+    X(split_union) X(sturm) X(torus) X(text) X(ttf) X(disc) X(cubic) X(quartic) X(poly)                                                                             \
     /* transforms */                                                                                    \
     X(translate) X(rotate) X(scale) X(matrix) X(transform)                                              \
     /* materials */                                                                                     \

@@ -64,6 +64,7 @@ ObjectKind kindOf(Keyword k) {
     case kw_cone: return ObjectKind::Cone;
     case kw_quadric: return ObjectKind::Quadric;
     case kw_torus: return ObjectKind::Torus;
+    case kw_text: return ObjectKind::Text;
     case kw_disc: return ObjectKind::Disc;
     case kw_cubic:
     case kw_quartic:
@@ -303,6 +304,13 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             node->object.shape = s;
             break;
         }
+        case kw_text: {
+            node->object.shape = parseTextShape(kw, *node);
+            // POV-Ray turns every text object by 0.001 degrees about each axis "to fix cracks in
+            // text that lies along an axis" (Parse_TrueType), before any modifier.
+            node->object.transform = Transform::rotation(Vec3(0.001, 0.001, 0.001));
+            break;
+        }
         case kw_cone: {
             ConeShape c;
             c.base = parseVector3();
@@ -526,6 +534,18 @@ Bounds worldBounds(const ObjectNode& n) {
             // The disc's own frame box (Disc::Compute_BBox: 1e-3 thick), as POV-Ray bounds it.
             b = transformBox(Vec3(-d->radius, -d->radius, -1e-3), Vec3(d->radius, d->radius, 1e-3),
                              d->frame().then(o.transform));
+        } else if (auto* tx = std::get_if<TextShape>(&o.shape); tx && tx->glyphs && !tx->glyphs->empty()) {
+            // The union of the glyphs' boxes (TrueType::Compute_BBox: the header's box in em
+            // units, z from -1e-6 to depth + 1e-6, moved to the glyph's place).
+            b = Bounds{Vec3::Constant(std::numeric_limits<double>::infinity()),
+                       Vec3::Constant(-std::numeric_limits<double>::infinity())};
+            for (const Glyph& g : *tx->glyphs) {
+                const double em = 1.0 / g.unitsPerEm;
+                Bounds c = transformBox(Vec3(g.xMin * em, g.yMin * em, -1e-6), Vec3(g.xMax * em, g.yMax * em, tx->depth + 1e-6),
+                                        Transform::translation(g.offset).then(o.transform));
+                b.min = b.min.cwiseMin(c.min);
+                b.max = b.max.cwiseMax(c.max);
+            }
         } else if (auto* t = std::get_if<TorusShape>(&o.shape)) {
             double r = t->major + t->minor; // POV-Ray's Torus::Compute_BBox
             b = transformBox(Vec3(-r, -t->minor, -r), Vec3(r, t->minor, r), o.transform);

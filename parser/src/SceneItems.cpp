@@ -332,6 +332,8 @@ void Interpreter::parseGlobalSettings(const Token& kw) {
         case kw_charset: {
             Token c = next();
             if (!c.is(kw_ascii) && !c.is(kw_utf8) && !c.is(kw_sys)) unexpected(c, "ascii, utf8 or sys");
+            // How text objects read their strings (String_To_UCS2); sys is UTF-8 on Linux.
+            stringEncoding_ = c.is(kw_ascii) ? 0 : c.is(kw_utf8) ? 1 : 2;
             break;
         }
         case kw_noise_generator: {
@@ -507,6 +509,8 @@ void Interpreter::addTopLevelObject(const std::shared_ptr<ObjectNode>& node, con
     if (!node->boundedBy.empty()) {
         const Object& o = node->object;
         const bool keeps = std::holds_alternative<CsgShape>(o.shape) || std::holds_alternative<PolyShape>(o.shape) ||
+                           std::holds_alternative<TextShape>(o.shape) || // a CSG union of glyphs in POV-Ray
+                          
                            (o.kind == ObjectKind::Quadric && node->clippedBy.empty());
         if (!keeps) {
             warnOnce(node->boundedAt, "bounded_by: only its bounding box is used on an object this cheap to "

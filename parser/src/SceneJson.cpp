@@ -261,6 +261,11 @@ void writeObject(Json& j, const Object& o) {
                 j.vec("normal", s.normal);
                 j.field("radius", s.radius);
                 j.field("hole_radius", s.holeRadius);
+            } else if constexpr (std::is_same_v<S, TextShape>) {
+                j.field("font", s.font);
+                j.field("string", s.string);
+                j.field("depth", s.depth);
+                j.field("glyphs", static_cast<double>(s.glyphs ? s.glyphs->size() : 0));
             } else if constexpr (std::is_same_v<S, TorusShape>) {
                 j.field("major", s.major);
                 j.field("minor", s.minor);

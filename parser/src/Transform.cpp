@@ -106,6 +106,7 @@ const char* keywordOf(ObjectKind kind) {
     case ObjectKind::Box: return "box";
     case ObjectKind::Cylinder: return "cylinder";
     case ObjectKind::Torus: return "torus";
+    case ObjectKind::Text: return "text";
     case ObjectKind::Disc: return "disc";
     case ObjectKind::Poly: return "poly";
     case ObjectKind::Cone: return "cone";

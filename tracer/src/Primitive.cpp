@@ -2,8 +2,10 @@
 // planes.cpp, boxes.cpp, cones.cpp, quadrics.cpp, csg.cpp) so that grazing hits agree.
 #include "Primitive.h"
 
+#include "GlyphShape.h"
 #include "Polynomial.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pencil::exact {
@@ -355,6 +357,15 @@ void Primitive::intersect(const Ray& ray, std::vector<Hit>& out, std::uint64_t& 
     case PrimitiveKind::Box: intersectBox(*this, ray, out); return;
     case PrimitiveKind::Torus: intersectTorus(*this, ray, out); return;
     case PrimitiveKind::Poly: intersectPoly(*this, ray, out); return;
+    case PrimitiveKind::Glyph: {
+        const std::size_t first = out.size();
+        intersectGlyph(*this, ray, out);
+        if (!clips.empty()) // clipped_by keeps the hits inside every clipping object
+            out.erase(std::remove_if(out.begin() + static_cast<long>(first), out.end(),
+                                     [&](const Hit& h) { return !insideClips(*this, h.point); }),
+                      out.end());
+        return;
+    }
     case PrimitiveKind::Disc: {
         // Disc::Intersect: z = 0 in disc space with a unit direction, depth beyond 1e-6.
         Vec3 P = objectPoint(transform, ray.origin), D = objectVector(transform, ray.direction);
@@ -452,6 +463,7 @@ bool Primitive::inside(const Vec3& point) const {
                q.z() < corner1.z() || q.z() > corner2.z());
         break;
     }
+    case PrimitiveKind::Glyph: in = insideGlyph(*this, point); break;
     case PrimitiveKind::Cylinder:
     case PrimitiveKind::Cone: {
         Vec3 q = objectPoint(transform, point);
@@ -517,6 +529,7 @@ Vec3 Primitive::normalAt(const Hit& hit) const {
     case PrimitiveKind::Quadric: return quadric.gradient(hit.point).normalized();
     case PrimitiveKind::Disc: return worldNormal(transform, Vec3::UnitZ());
     case PrimitiveKind::Poly: return worldNormal(transform, polyGradient(*this, objectPoint(transform, hit.point)));
+    case PrimitiveKind::Glyph: return glyphNormal(*this, hit);
     case PrimitiveKind::Torus: { // from the nearest point of the major circle
         Vec3 q = objectPoint(transform, hit.point);
         double w = std::sqrt(q.x() * q.x() + q.z() * q.z());

@@ -58,7 +58,7 @@ struct Hit {
     int part = 0; // which face: box side, cone side/base/cap
 };
 
-enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Torus, Disc, Poly, Union, Merge, Intersection };
+enum class PrimitiveKind : std::uint8_t { Sphere, Ellipsoid, Plane, Box, Cone, Cylinder, Quadric, Torus, Disc, Poly, Glyph, Union, Merge, Intersection };
 
 struct Primitive {
     PrimitiveKind kind = PrimitiveKind::Sphere;
@@ -93,6 +93,8 @@ struct Primitive {
     bool sturm = false;     // torus: roots by Sturm sequences
     int polyOrder = 0;                 // poly: order (3 or 4) and coefficients in POV-Ray's term order,
     std::vector<double> polyCoefficients; // in object space (`transform`)
+    const Glyph* glyph = nullptr; // glyph: its outline (the scene's), in glyph space (`transform`)
+    double glyphDepth = 0;        // glyph: the extrusion, z from 0 to it
     double hole2 = 0;       // disc: squared hole and outer radii, in disc space (`transform`)
     double outer2 = 0;
     bool transformed = false;

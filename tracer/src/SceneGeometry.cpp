@@ -147,6 +147,42 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
     } else if (auto* qd = std::get_if<QuadricShape>(&o.shape)) {
         p.kind = PrimitiveKind::Quadric;
         p.quadric = Quadric::fromPovCoefficients(qd->coefficients).transformed(T);
+    } else if (auto* tx = std::get_if<TextShape>(&o.shape)) {
+        // POV-Ray's text is a union of one TrueType object per character, each moved to its
+        // place; inverted, an intersection of inverted glyphs (as any union).
+        p.kind = inverted ? PrimitiveKind::Intersection : PrimitiveKind::Union;
+        Aabb b = inverted ? Aabb{} : Aabb{Vec3::Constant(INFINITY), Vec3::Constant(-INFINITY)};
+        for (const Glyph& g : *tx->glyphs) {
+            store_.emplace_back();
+            Primitive& c = store_.back();
+            c.kind = PrimitiveKind::Glyph;
+            c.texture = p.texture;
+            c.insideTexture = p.insideTexture;
+            c.interior = p.interior;
+            c.order = order_;
+            c.opaque = p.opaque;
+            c.inverted = inverted;
+            // As build() flags a child: its own flag where the union is split, else the held one.
+            c.noShadowHit = split ? flag : path.heldFlag;
+            c.noShadow = c.noShadowHit;
+            c.glyph = &g;
+            c.glyphDepth = tx->depth;
+            c.transform = Transform::translation(g.offset).then(T);
+            c.transformed = true;
+            // TrueType::Compute_BBox: the header's box, z within TTF_Tolerance of the faces.
+            // (in glyph space, where intersectGlyph culls by it; an inverted glyph is unbounded).
+            const double em = 1.0 / g.unitsPerEm;
+            c.corner1 = Vec3(g.xMin * em, g.yMin * em, -1e-6);
+            c.corner2 = Vec3(g.xMax * em, g.yMax * em, tx->depth + 1e-6);
+            c.bounds = inverted ? Aabb{} : transformedBox(c.corner1, c.corner2, c.transform);
+            containingBall(c);
+            p.children.push_back(&c);
+            b = inverted ? intersectBoxes(b.infinite() ? c.bounds : b, c.bounds) : uniteBoxes(b, c.bounds);
+        }
+        if (p.children.empty()) b = inverted ? Aabb{} : Aabb{Vec3::Zero(), Vec3::Zero()}; // an empty string
+        p.bounds = b;
+        p.noShadow = !p.children.empty() &&
+                     std::all_of(p.children.begin(), p.children.end(), [](const Primitive* c) { return c->noShadow; });
     } else {
         // CSG. difference = intersection with the later children inverted; an inverted CSG
         // inverts its children and swaps union/merge with intersection (De Morgan), as POV-Ray.

@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include <cstdint>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -189,7 +190,7 @@ struct Texture {
     bool opaque() const;
 };
 
-enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Torus, Disc, Poly, Union, Merge, Intersection, Difference };
+enum class ObjectKind { Sphere, Plane, Box, Cylinder, Cone, Quadric, Torus, Disc, Poly, Text, Union, Merge, Intersection, Difference };
 const char* keywordOf(ObjectKind kind); // the POV-Ray keyword: "sphere", "union", ...
 
 struct SphereShape {
@@ -238,9 +239,34 @@ struct PolyShape {
     std::vector<double> coefficients;
     bool sturm = false;
 };
+// One character of a text object as POV-Ray 3.7's TrueType object holds it (truetype.cpp):
+// the glyph's closed contours of TrueType control points in em units (font units divided by
+// unitsPerEm), each point on or off the curve (two off-curve points in a row imply the
+// on-curve point midway, as TrueType outlines do); the last point of each contour repeats the
+// first. The header's box is kept in font units as the font file (or, for a composite glyph,
+// POV-Ray's reading of it) gives it: POV-Ray bounds the glyph with it.
+struct GlyphContour {
+    std::vector<double> x, y;          // count + 1 points
+    std::vector<std::uint8_t> onCurve; // 1 where the point lies on the outline
+};
+struct Glyph {
+    int xMin = 0, yMin = 0, xMax = 0, yMax = 0; // font units (POV-Ray's GlyphHeader)
+    int unitsPerEm = 2048;
+    std::vector<GlyphContour> contours; // empty for a space
+    Vec3 offset = Vec3::Zero();         // the glyph's place in the text (its translation)
+};
+// text { ttf "font.ttf", "string", depth, <offset> }: the glyphs laid out along x from the
+// origin as ProcessNewTTF places them, each extruded from z = 0 to z = depth.
+struct TextShape {
+    std::shared_ptr<const std::vector<Glyph>> glyphs;
+    double depth = 1.0;
+    std::string font;   // the font file as found (for messages and JSON)
+    std::string string; // the text as written
+};
 struct CsgShape {};
 
-using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, TorusShape, DiscShape, PolyShape, CsgShape>;
+using Shape = std::variant<SphereShape, PlaneShape, BoxShape, CylinderShape, ConeShape, QuadricShape, TorusShape, DiscShape, PolyShape,
+                           TextShape, CsgShape>;
 
 struct Object {
     ObjectKind kind = ObjectKind::Sphere;
