@@ -435,8 +435,10 @@ std::shared_ptr<ObjectNode> Interpreter::parseObject(const Token& kw) {
             else if (node->object.kind != ObjectKind::Quadric) error(t, "'sturm' does not apply to this object");
             break; // a quadric is solved in closed form either way
         case kw_split_union:
-            if (node->object.kind != ObjectKind::Union) error(t, "'split_union' applies only to unions");
-            if (startsNumericValue(*this, lookahead())) parseFloat();
+            // (A merge is a union to POV-Ray here; it is never split.)
+            if (node->object.kind != ObjectKind::Union && node->object.kind != ObjectKind::Merge)
+                error(t, "'split_union' applies only to unions");
+            node->object.splitUnion = !startsNumericValue(*this, lookahead()) || static_cast<int>(parseFloat()) != 0;
             break;
         case kw_clipped_by: {
             Token cb = expect(Punct::LBrace, "after 'clipped_by'");

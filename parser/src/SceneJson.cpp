@@ -288,6 +288,7 @@ void writeObject(Json& j, const Object& o) {
     j.field("inverse", o.inverse);
     j.field("hollow", o.hollow);
     j.field("no_shadow", o.noShadow);
+    if (o.kind == ObjectKind::Union) j.field("split_union", o.splitUnion);
     j.key("material");
     j.begin('{');
     if (o.texture) {

@@ -111,6 +111,38 @@ TEST_CASE("CSG keeps the right surfaces", "[tracer][intersection][csg]") {
     CHECK(clipped[0] == Approx(4.0));
 }
 
+TEST_CASE("a union is split into the bounding hierarchy as POV-Ray links it", "[tracer][intersection][csg]") {
+    // 400 small spheres in a row along x, in nested unions: a ray that meets one of them must
+    // test a handful of objects, not all 400, and find the same hit as without splitting.
+    std::string spheres;
+    for (int i = 0; i < 400; ++i) spheres += "sphere { <" + std::to_string(i) + ", 0, 5>, 0.4 }\n";
+    auto tests = [&](const std::string& scene, double& depth, bool& found) {
+        auto p = test::parseText(scene);
+        SceneGeometry g(p.scene);
+        std::vector<Hit> scratch;
+        RayCounters c;
+        Hit h;
+        found = g.nearest(axisRay(Vec3(123, 0, 0), Vec3::UnitZ()), kBoundHuge, false, h, scratch, c);
+        depth = found ? h.depth : 0.0;
+        return c.tests;
+    };
+    double dSplit, dWhole, dOff;
+    bool fSplit, fWhole, fOff;
+    const auto split = tests("union { union { " + spheres + " } }", dSplit, fSplit);
+    // split_union off, or a bound, keeps the union whole: every child is tested.
+    const auto whole = tests("union { " + spheres + " bounded_by { box { <-1, -1, 4>, <400, 1, 6> } } }", dWhole, fWhole);
+    const auto off = tests("union { " + spheres + " split_union off }", dOff, fOff);
+    REQUIRE(fSplit);
+    REQUIRE(fWhole);
+    REQUIRE(fOff);
+    CHECK(dSplit == Approx(4.6));
+    CHECK(dWhole == dSplit);
+    CHECK(dOff == dSplit);
+    CHECK(split < 10);
+    CHECK(whole >= 400);
+    CHECK(off >= 400);
+}
+
 TEST_CASE("camera rays pass through pixel centres", "[tracer][camera]") {
     // A 2x2 image: the top-left pixel centre is at x0 = -0.25, y0 = +0.25 of right/up.
     auto p = test::parseText("camera { location 0 direction z right x up y }\n"

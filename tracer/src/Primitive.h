@@ -74,11 +74,15 @@ struct Primitive {
     // applied through boxBounded).
     bool insideLeaks = false;
     bool cullByBox = false;
+    // A union POV-Ray splits (Link_To_Frame): not in the hierarchy itself, its children are.
+    bool split = false;
     const Texture* texture = nullptr;
     const Texture* insideTexture = nullptr; // interior_texture: for rays that meet the surface from inside
     const Interior* interior = nullptr;
-    int order = 0; // the top-level object's place in the scene: breaks exact ties between surfaces
-    const Primitive* top = nullptr; // the top-level object this primitive belongs to (itself if top-level)
+    // The place in the scene of the top-level object (or split union's child) that holds it:
+    // breaks exact ties between surfaces.
+    int order = 0;
+    const Primitive* top = nullptr; // the object of the hierarchy it belongs to (itself if one)
 
     // Geometry. Sphere: world centre/radius. Ellipsoid: object centre/radius + transform.
     Vec3 centre = Vec3::Zero();

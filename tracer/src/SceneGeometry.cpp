@@ -49,14 +49,18 @@ const Primitive* SceneGeometry::build(const Object& o, bool invert, ShadowPath p
     bool flag = o.noShadow || path.inherited;
     if (o.kind == ObjectKind::Union && !o.children.empty())
         flag = flag || std::all_of(o.children.begin(), o.children.end(), [](const auto& c) { return c->noShadow; });
-    // A union (not a merge, not inverted into an intersection, not clipped) is split: its
-    // children stand alone in the bounding hierarchy, each tested with its own flag.
-    const bool split = path.standsAlone && o.kind == ObjectKind::Union && !inverted && o.clippedBy.empty();
+    // A union (not a merge, not inverted into an intersection, neither clipped nor bounded,
+    // not split_union off) is split, as Link_To_Frame splits it (a bounded one only with the
+    // Split_Unions option, off by default): its children stand alone in the bounding
+    // hierarchy, each tested with its own flag.
+    const bool split = path.standsAlone && o.kind == ObjectKind::Union && !inverted && o.clippedBy.empty() &&
+                       o.boundedBy.empty() && o.splitUnion;
     if (path.standsAlone && !split) path.heldFlag = flag;
     p.noShadowHit = path.heldFlag;
     p.noShadow = p.noShadowHit; // a CSG node: below, when every child's hits are skipped
     ShadowPath childPath{flag, split, path.heldFlag};
     p.inverted = inverted;
+    p.split = split;
     p.opaque = (!o.texture || o.texture->opaque()) && (!o.interiorTexture || o.interiorTexture->opaque());
     p.order = order_;
     p.transform = o.transform;
@@ -346,20 +350,34 @@ SceneGeometry::SceneGeometry(const Scene& scene) {
                 continue;
             }
         }
-        std::size_t first = store_.size();
         const Primitive* p = build(*o, false, ShadowPath{});
-        for (std::size_t i = first; i < store_.size(); ++i) {
-            store_[i].top = p;
-            // Tested only for rays that meet its box, as bounded_by's box is (Primitive::intersect).
-            if (&store_[i] == p && p->cullByBox) store_[i].boxBounded = true;
-        }
-        ++order_;
-        if (p->bounds.infinite()) unbounded_.push_back(p);
-        else bounded.push_back(p);
+        addToHierarchy(*p, bounded);
     }
     ordered_ = std::move(bounded);
     for (const Primitive& p : store_) opaqueShadows_ = opaqueShadows_ && p.opaque;
     if (!ordered_.empty()) buildBvh(0, static_cast<int>(ordered_.size()));
+}
+
+void SceneGeometry::addToHierarchy(const Primitive& p, std::vector<const Primitive*>& bounded) {
+    if (p.split) { // its children in its place, in their order (POV-Ray links each to the frame)
+        for (const Primitive* c : p.children) addToHierarchy(*c, bounded);
+        return;
+    }
+    // Every primitive of it (store_ owns them all) belongs to it and takes its place in the scene.
+    auto own = [&](auto&& self, const Primitive& q) -> void {
+        Primitive& m = const_cast<Primitive&>(q);
+        m.top = &p;
+        m.order = order_;
+        for (const Primitive* c : q.children) self(self, *c);
+        for (const Primitive* c : q.clips) self(self, *c);
+        for (const Primitive* c : q.boundedBy) self(self, *c);
+    };
+    own(own, p);
+    // Tested only for rays that meet its box, as bounded_by's box is (Primitive::intersect).
+    if (p.cullByBox) const_cast<Primitive&>(p).boxBounded = true;
+    ++order_;
+    if (p.bounds.infinite()) unbounded_.push_back(&p);
+    else bounded.push_back(&p);
 }
 
 int SceneGeometry::buildBvh(int first, int count) {

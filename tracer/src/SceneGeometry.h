@@ -65,6 +65,8 @@ private:
         bool inherited = false, standsAlone = true, heldFlag = false;
     };
     const Primitive* build(const Object& object, bool invert, ShadowPath path);
+    // An object built at the top level: into the hierarchy, or its children if it is split.
+    void addToHierarchy(const Primitive& p, std::vector<const Primitive*>& bounded);
     static void containingBall(Primitive& p); // sets p.ballCentre, p.ballRadius
     int buildBvh(int first, int count);
     // Visits the bounded objects whose boxes the ray meets before maxDepth (read at every node:
@@ -81,7 +83,7 @@ private:
     std::vector<const Primitive*> unbounded_;
     std::vector<const Primitive*> ordered_;       // bounded top-level objects, BVH leaf order
     std::vector<Node> nodes_;
-    int order_ = 0; // scene order of the top-level object being built
+    int order_ = 0; // scene order of the next object of the hierarchy
     bool opaqueShadows_ = true;
 };
 

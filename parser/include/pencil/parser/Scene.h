@@ -291,6 +291,9 @@ struct Object {
     // that is cheap to intersect (boundShapesTested false): then only that box counts.
     std::vector<std::shared_ptr<const Object>> boundedBy;
     bool boundShapesTested = true;
+    // split_union (a union only, on by default): POV-Ray links the children of such a union
+    // to the scene one by one, each in its bounding hierarchy (Link_To_Frame).
+    bool splitUnion = true;
 };
 
 struct LightSource {
