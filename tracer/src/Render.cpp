@@ -13,8 +13,10 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -31,6 +33,14 @@ namespace {
 constexpr int kPencilTile = 8;
 
 using Clock = std::chrono::steady_clock;
+
+// The float nearest to a positive bound x, one step up where rounding to nearest went below it,
+// so that the stored float still bounds the error. The step is the next bit pattern (for a
+// non-negative finite float that is nextafter(e, +inf), which libm takes 30 instructions for).
+float floatAbove(double x) {
+    const float e = static_cast<float>(x);
+    return e < x ? std::bit_cast<float>(std::bit_cast<std::uint32_t>(e) + 1u) : e;
+}
 
 class ProgressBar {
 public:
@@ -157,10 +167,8 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         for (int k = 0; k < 3; ++k) {
             if (std::isfinite(colour[k]) && std::isfinite(error[k])) {
                 fb.rgb[at + k] = static_cast<float>(colour[k]);
-                // Rounded up so that the stored float still bounds the error (one step up only
-                // where rounding to nearest went below it).
-                const float e = static_cast<float>(error[k]);
-                fb.error[at + k] = error[k] > 0 ? (e < error[k] ? std::nextafter(e, INFINITY) : e) : 0.0f;
+                // Rounded up: the stored float still bounds the error.
+                fb.error[at + k] = error[k] > 0 ? floatAbove(error[k]) : 0.0f;
             } else {
                 fb.rgb[at + k] = 0.0f;
                 ++nonFinite;
