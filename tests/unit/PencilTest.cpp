@@ -2,6 +2,7 @@
 // rays against the system-matrix prediction must scale quadratically with the offset and stay
 // under the predicted bound; the shading bound must enclose the lighting of every point and
 // normal within the geometric bounds; the pencil volumes must never miss an object a ray meets.
+#include "ErrorBudget.h"
 #include "ExactTracer.h"
 #include "ParaxialHit.h"
 #include "PencilVolume.h"
@@ -304,4 +305,26 @@ TEST_CASE("pencil volumes: the ball held by an intersection of spheres holds eve
     exact::Hit hit;
     REQUIRE(exactHit(thin, exact::Ray{Vec3(0, 0, -5), Vec3::UnitZ()}, hit));
     CHECK(hit.primitive->top->ballRadius == Approx(std::sqrt(1.0 - 0.49)).epsilon(1e-6)); // the rim's circle
+}
+
+TEST_CASE("stored error bounds: the float the image keeps is the least float at or above the bound", "[pencil]") {
+    // Against libm's nextafter, which the bit step replaces, and against the bound itself.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> exponent(-60.0, 60.0), mantissa(1.0, 2.0);
+    auto check = [](double bound) {
+        const float stored = pencil::pencils::storedBound(bound);
+        CHECK(static_cast<double>(stored) >= bound);
+        const float nearest = static_cast<float>(bound);
+        CHECK(stored == (nearest < bound ? std::nextafter(nearest, INFINITY) : nearest));
+        // Least: the float below it is under the bound.
+        CHECK(static_cast<double>(std::nextafter(stored, -INFINITY)) < bound);
+    };
+    for (int i = 0; i < 20000; ++i) check(mantissa(rng) * std::exp2(exponent(rng)));
+    check(1.0);                   // a float: kept as it is
+    check(0.1);                   // rounds down to nearest: one step up
+    check(1e-50);                 // under the least subnormal: that subnormal
+    check(std::nextafter(1.0, 2.0));
+    CHECK(pencil::pencils::storedBound(0.0) == 0.0f);
+    CHECK(pencil::pencils::storedBound(-1.0) == 0.0f);
+    CHECK(std::isinf(pencil::pencils::storedBound(1e300))); // beyond the floats: infinity, still a bound
 }

@@ -5,6 +5,8 @@
 #include "pencil/parser/Scene.h"
 
 #include <array>
+#include <bit>
+#include <cstdint>
 
 namespace pencil::pencils {
 
@@ -36,5 +38,15 @@ private:
     std::array<double, 1025> slope_{};
     double toLinear(double v) const;
 };
+
+// An error bound as the float the image stores: the nearest float, one step up where rounding
+// to nearest went below the bound, so that the stored value still bounds it; 0 for no error.
+// The step is the next bit pattern, which for a non-negative finite float is nextafter(e, +inf)
+// (libm's call cost 30 instructions a channel per pixel). For a finite bound >= 0.
+inline float storedBound(double bound) {
+    if (!(bound > 0.0)) return 0.0f;
+    const float e = static_cast<float>(bound);
+    return e < bound ? std::bit_cast<float>(std::bit_cast<std::uint32_t>(e) + 1u) : e;
+}
 
 } // namespace pencil::pencils

@@ -4,6 +4,7 @@
 #include "pencil/tracer/Render.h"
 
 #include "CameraRay.h"
+#include "ErrorBudget.h"
 #include "ExactTracer.h"
 #include "PencilTracer.h"
 
@@ -13,10 +14,8 @@
 #include <tbb/parallel_for.h>
 
 #include <atomic>
-#include <bit>
 #include <chrono>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -33,14 +32,6 @@ namespace {
 constexpr int kPencilTile = 8;
 
 using Clock = std::chrono::steady_clock;
-
-// The float nearest to a positive bound x, one step up where rounding to nearest went below it,
-// so that the stored float still bounds the error. The step is the next bit pattern (for a
-// non-negative finite float that is nextafter(e, +inf), which libm takes 30 instructions for).
-float floatAbove(double x) {
-    const float e = static_cast<float>(x);
-    return e < x ? std::bit_cast<float>(std::bit_cast<std::uint32_t>(e) + 1u) : e;
-}
 
 class ProgressBar {
 public:
@@ -167,8 +158,7 @@ Framebuffer render(const Scene& scene, const RenderOptions& options, RenderStats
         for (int k = 0; k < 3; ++k) {
             if (std::isfinite(colour[k]) && std::isfinite(error[k])) {
                 fb.rgb[at + k] = static_cast<float>(colour[k]);
-                // Rounded up: the stored float still bounds the error.
-                fb.error[at + k] = error[k] > 0 ? floatAbove(error[k]) : 0.0f;
+                fb.error[at + k] = pencils::storedBound(error[k]);
             } else {
                 fb.rgb[at + k] = 0.0f;
                 ++nonFinite;
