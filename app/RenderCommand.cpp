@@ -20,7 +20,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 namespace pencil::app {
@@ -208,6 +210,10 @@ int renderCommand(std::vector<std::string> args) {
     render.x1 = regionBound(region[2], render.width, true);
     render.y1 = regionBound(region[3], render.height, true);
     if (render.x0 >= render.x1 || render.y0 >= render.y1) throw UsageError{"the region is empty"};
+    // --threads bounds the whole of each frame: its render and the writing of its files.
+    std::unique_ptr<tbb::global_control> limit;
+    if (render.threads > 0)
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, render.threads);
     for (int frameNo = animated ? first : 0; frameNo <= (animated ? last : 0); ++frameNo) {
         if (animated) {
             // clock runs from +KI at the first frame to +KF at the last; names get the frame

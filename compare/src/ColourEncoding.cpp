@@ -17,7 +17,7 @@ float srgbDecode(float v) {
 }
 
 
-SrgbQuantiser::SrgbQuantiser(unsigned maxValue) : maxValue_(maxValue), least_(maxValue + 1, 0.0f) {
+SrgbQuantiser::SrgbQuantiser(unsigned maxValue) : maxValue_(maxValue), least_(maxValue + 2, 0.0f) {
     auto level = [&](float v) { return quantise(srgbEncode(v), maxValue); };
     for (unsigned k = 1; k <= maxValue; ++k) {
         // The exact inverse of the encoding at the level's lower edge, then ulp steps to the
@@ -29,6 +29,7 @@ SrgbQuantiser::SrgbQuantiser(unsigned maxValue) : maxValue_(maxValue), least_(ma
         while (v > least_[k - 1] && level(std::nextafter(v, -1.0f)) >= k) v = std::nextafter(v, -1.0f);
         least_[k] = v;
     }
+    least_[maxValue + 1] = INFINITY; // the interpolated level's step up never reads past the table
     // The buckets, from the power of two at or below least_[1] (every float under it gives 0) up
     // to 1.0 (a power of two too, so the range is a whole number of buckets).
     std::uint32_t one;
@@ -42,7 +43,7 @@ SrgbQuantiser::SrgbQuantiser(unsigned maxValue) : maxValue_(maxValue), least_(ma
         const std::uint32_t bits = lowBits_ + static_cast<std::uint32_t>(b << kBucketShift);
         float v;
         std::memcpy(&v, &bits, sizeof v);
-        first_[b] = static_cast<std::uint16_t>(std::upper_bound(least_.begin(), least_.end(), v) - least_.begin() - 1);
+        first_[b] = static_cast<std::uint16_t>(std::upper_bound(least_.begin(), least_.end() - 1, v) - least_.begin() - 1);
     }
     first_[buckets] = static_cast<std::uint16_t>(maxValue);
 }

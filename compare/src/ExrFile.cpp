@@ -2,13 +2,18 @@
 
 #include "pencil/compare/AtomicFile.h"
 
+#include <algorithm>
 #include <exception>
+#include <mutex>
+#include <thread>
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfThreading.h>
+#include <tbb/global_control.h>
 
 namespace pencil {
 
@@ -17,6 +22,17 @@ namespace {
 // The names of the colour channels and of the renderer's error bound (an EXR layer "error").
 const char* const kColour[3] = {"R", "G", "B"};
 const char* const kError[3] = {"error.R", "error.G", "error.B"};
+
+// OpenEXR compresses a file's blocks in its global thread pool, which has no threads unless
+// asked for (then each block is compressed in turn on the writing thread): one per core, made
+// once; a file is written with as many as the caller's TBB parallelism allows (--threads).
+int writerThreads() {
+    static std::once_flag made;
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    std::call_once(made, [&] { Imf::setGlobalThreadCount(cores); });
+    const auto allowed = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    return std::clamp(static_cast<int>(std::min<std::size_t>(allowed, 1024)), 1, cores);
+}
 
 constexpr long kMaxSide = 1L << 16;
 constexpr long kMaxPixels = 1L << 28;
@@ -86,6 +102,11 @@ void writeExrFile(const std::string& path, const LinearImage& image) {
     writeFileAtomically(path, [&](const std::string& tmp) {
         try {
             Imf::Header header(image.width, image.height);
+            // ZIP (OpenEXR's default, lossless) at zlib's level 1 rather than its default:
+            // 1280x960 with the error channels on two threads in 0.25 s instead of 0.30 s
+            // (0.55 s on one), for a file 3.6 % larger.
+            header.compression() = Imf::ZIP_COMPRESSION;
+            header.zipCompressionLevel() = 1;
             for (int c = 0; c < 3; ++c) {
                 header.channels().insert(kColour[c], Imf::Channel(Imf::FLOAT));
                 if (hasError) header.channels().insert(kError[c], Imf::Channel(Imf::FLOAT));
@@ -100,7 +121,7 @@ void writeExrFile(const std::string& path, const LinearImage& image) {
                 if (hasError)
                     frame.insert(kError[c], Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(error + c), xStride, yStride));
             }
-            Imf::OutputFile file(tmp.c_str(), header);
+            Imf::OutputFile file(tmp.c_str(), header, writerThreads());
             file.setFrameBuffer(frame);
             file.writePixels(image.height);
         } catch (const std::bad_alloc&) {

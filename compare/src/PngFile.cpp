@@ -173,51 +173,60 @@ bool writeStages(PngSession& s, PngWrite& w) {
     return true;
 }
 
-// The PNG image data of `rows` rows of `rowBytes` bytes: each row with the Up filter (filtered
-// in parallel), as one zlib stream from ISA-L's deflate at level 1. zlib's level 1 was most of
-// the writing time even on two threads in bands (1280x960, 16 bits: 120 ms of deflate on one
-// thread against ISA-L's 15 ms, files within 1 % of each other's size); ISA-L writes the zlib
-// header and Adler-32 itself. Level 1 with the Up filter had already cut zlib's time to a third
-// of its default (level 6, the filter chosen per row) for files 8-12 % larger.
+// The PNG image data of `rows` rows of `rowBytes` bytes: each row with the Up filter, as one
+// zlib stream of raw deflate bands compressed in parallel by ISA-L's one-shot deflate at level 1
+// (pigz's construction: each band but the last ends byte-aligned on a full flush, so the bands
+// concatenate into one valid stream; no match reaches back into the band before, for files
+// about 0.1 % larger), between a zlib header and the Adler-32 of the whole. zlib's level 1 was
+// most of the writing time even on two threads in bands (1280x960, 16 bits: 120 ms of deflate
+// on one thread against ISA-L's 15 ms, files within 1 % of each other's size); level 1 with
+// the Up filter had already cut zlib's time to a third of its default (level 6, the filter
+// chosen per row) for files 8-12 % larger.
 std::vector<unsigned char> compressRows(const unsigned char* data, std::size_t rows, std::size_t rowBytes) {
-    std::vector<unsigned char> filtered(rows * (rowBytes + 1));
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rows), [&](const tbb::blocked_range<std::size_t>& r) {
-        for (std::size_t y = r.begin(); y < r.end(); ++y) {
-            unsigned char* f = filtered.data() + y * (rowBytes + 1);
+    const std::size_t lineBytes = rowBytes + 1;
+    std::vector<unsigned char> filtered(rows * lineBytes);
+    // Bands of at least 1 MiB (a deflate call's fixed costs stay small), at most 64.
+    const std::size_t bandRows = std::max<std::size_t>((rows + 63) / 64, (std::size_t(1) << 20) / lineBytes + 1);
+    const std::size_t bands = (rows + bandRows - 1) / bandRows;
+    if (bandRows * lineBytes > UINT32_MAX / 2) throw ImageError("the image is too large for its PNG image data");
+    std::vector<std::vector<unsigned char>> out(bands);
+    std::vector<char> failed(bands, 0);
+    tbb::parallel_for(std::size_t(0), bands, [&](std::size_t band) {
+        const std::size_t y0 = band * bandRows, y1 = std::min(rows, y0 + bandRows);
+        for (std::size_t y = y0; y < y1; ++y) {
+            unsigned char* f = filtered.data() + y * lineBytes;
             const unsigned char* row = data + y * rowBytes;
             f[0] = 2; // Up: each byte less the byte above (zero above the first row)
             if (y == 0) std::memcpy(f + 1, row, rowBytes);
             else
                 for (std::size_t i = 0; i < rowBytes; ++i) f[1 + i] = static_cast<unsigned char>(row[i] - row[i - rowBytes]);
         }
+        const std::size_t size = (y1 - y0) * lineBytes;
+        std::vector<unsigned char> levelBuffer(ISAL_DEF_LVL1_DEFAULT);
+        // Stored blocks bound the output: the input plus a few bytes per 64 KiB.
+        out[band].resize(size + size / 16 + 1024);
+        isal_zstream z;
+        isal_deflate_stateless_init(&z);
+        z.level = 1;
+        z.level_buf = levelBuffer.data();
+        z.level_buf_size = static_cast<std::uint32_t>(levelBuffer.size());
+        z.gzip_flag = IGZIP_DEFLATE;
+        z.end_of_stream = band + 1 == bands ? 1 : 0;
+        z.flush = FULL_FLUSH;
+        z.next_in = filtered.data() + y0 * lineBytes;
+        z.avail_in = static_cast<std::uint32_t>(size);
+        z.next_out = out[band].data();
+        z.avail_out = static_cast<std::uint32_t>(out[band].size());
+        if (isal_deflate_stateless(&z) != COMP_OK || z.avail_in != 0) failed[band] = 1;
+        out[band].resize(z.total_out);
     });
-    isal_zstream z;
-    isal_deflate_init(&z);
-    std::vector<unsigned char> levelBuffer(ISAL_DEF_LVL1_DEFAULT);
-    z.level = 1;
-    z.level_buf = levelBuffer.data();
-    z.level_buf_size = static_cast<std::uint32_t>(levelBuffer.size());
-    z.gzip_flag = IGZIP_ZLIB;
-    z.end_of_stream = 1;
-    z.flush = NO_FLUSH;
-    if (filtered.size() > UINT32_MAX / 2) throw ImageError("the image is too large for one PNG image data stream");
-    z.next_in = filtered.data();
-    z.avail_in = static_cast<std::uint32_t>(filtered.size());
-    // Stored blocks bound the output: the input plus a few bytes per 64 KiB, and the wrapper.
-    std::vector<unsigned char> out(filtered.size() + filtered.size() / 16 + 1024);
-    z.next_out = out.data();
-    z.avail_out = static_cast<std::uint32_t>(out.size());
-    for (int call = 0; z.internal_state.state != ZSTATE_END; ++call) {
-        if (call == 64 || isal_deflate(&z) != COMP_OK) throw ImageError("cannot compress the PNG image data");
-        if (z.avail_out == 0) { // more room (not needed within the bound above)
-            const std::size_t used = out.size();
-            out.resize(used * 2);
-            z.next_out = out.data() + used;
-            z.avail_out = static_cast<std::uint32_t>(out.size() - used);
-        }
-    }
-    out.resize(z.total_out);
-    return out;
+    if (std::find(failed.begin(), failed.end(), 1) != failed.end())
+        throw ImageError("cannot compress the PNG image data");
+    std::vector<unsigned char> stream = {0x78, 0x01}; // deflate, 32 KiB window, fastest; check bits
+    for (const auto& o : out) stream.insert(stream.end(), o.begin(), o.end());
+    const std::uint32_t adler = isal_adler32(1, filtered.data(), filtered.size());
+    for (int shift = 24; shift >= 0; shift -= 8) stream.push_back(static_cast<unsigned char>(adler >> shift));
+    return stream;
 }
 
 } // namespace
@@ -234,16 +243,27 @@ void writePngFile(const std::string& path, const LinearImage& image, int bits, b
     // Rows are encoded in parallel, sRGB through the quantiser's table.
     const SrgbQuantiser* srgb = linear ? nullptr : &SrgbQuantiser::forMax(maxValue);
     std::size_t rowSamples = std::size_t(3) * image.width;
+    // In runs of 64 samples quantised into a local array, then stored: a byte store may alias
+    // anything, so stores among the quantiser's steps made it reload its tables at each sample.
     tbb::parallel_for(tbb::blocked_range<int>(0, image.height), [&](const tbb::blocked_range<int>& rows) {
-        for (std::size_t i = rows.begin() * rowSamples; i < rows.end() * rowSamples; ++i) {
-            float v = image.rgb[i];
-            if (std::isnan(v)) v = 0.0f; // clip() leaves NaN undefined; black is the safe reading
-            unsigned q = srgb ? (*srgb)(v) : quantise(v, maxValue);
+        constexpr std::size_t kRun = 64;
+        unsigned q[kRun];
+        const std::size_t end = rows.end() * rowSamples;
+        for (std::size_t i = rows.begin() * rowSamples; i < end; i += kRun) {
+            const std::size_t m = std::min(kRun, end - i);
+            for (std::size_t j = 0; j < m; ++j) {
+                float v = image.rgb[i + j];
+                if (std::isnan(v)) v = 0.0f; // clip() leaves NaN undefined; black is the safe reading
+                q[j] = srgb ? (*srgb)(v) : quantise(v, maxValue);
+            }
             if (bits == 16) {
-                data[2 * i] = static_cast<unsigned char>(q >> 8);
-                data[2 * i + 1] = static_cast<unsigned char>(q & 0xff);
+                unsigned char* out = data.data() + 2 * i;
+                for (std::size_t j = 0; j < m; ++j) {
+                    out[2 * j] = static_cast<unsigned char>(q[j] >> 8);
+                    out[2 * j + 1] = static_cast<unsigned char>(q[j] & 0xff);
+                }
             } else {
-                data[i] = static_cast<unsigned char>(q);
+                for (std::size_t j = 0; j < m; ++j) data[i + j] = static_cast<unsigned char>(q[j]);
             }
         }
     });
