@@ -257,8 +257,9 @@ TEST_CASE("PNG round trips reproduce every code value", "[compare][io]") {
 
 TEST_CASE("PNG image data of a tall image round trips, the same file for any thread count", "[compare][io]") {
     TempDir dir;
-    // 1000 rows, filtered in parallel and deflated as one zlib stream (several deflate blocks).
-    LinearImage im = solid(37, 1000, 0.0f);
+    // 1000 rows of 400 pixels (1.2 MB of image data at 8 bits, 2.4 MB at 16): filtered and
+    // deflated in parallel bands of 1 MiB or more, two or three joined into one zlib stream.
+    LinearImage im = solid(400, 1000, 0.0f);
     for (std::size_t i = 0; i < im.rgb.size(); ++i) im.rgb[i] = float((i * 7919u) % 65536u) / 65535.0f;
     for (int bits : {8, 16}) {
         DYNAMIC_SECTION(bits << " bits") {
