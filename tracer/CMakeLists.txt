@@ -13,6 +13,7 @@ add_library(pencil_tracer
   src/Polynomial.cpp
   src/Primitive.cpp
   src/Quadric.cpp
+  src/RayReach.cpp
   src/Render.cpp
   src/SceneGeometry.cpp
   src/ShadingBound.cpp

@@ -6,6 +6,7 @@
 #include "ExactTracer.h"
 #include "ParaxialHit.h"
 #include "PencilVolume.h"
+#include "RayReach.h"
 #include "ShadingBound.h"
 #include "TestScene.h"
 #include "pencil/tracer/Render.h"
@@ -241,6 +242,58 @@ TEST_CASE("pencil volumes: a ray set's cone and a shadow cone never miss an obje
         }
     }
     CHECK(meets > 100);
+}
+
+TEST_CASE("ray reach: no ray that meets an object within a depth is ruled out, and many that miss it are",
+          "[pencil]") {
+    // Objects whose balls are loose (CSG, boxes, tori, clipped and bounded ones), at the origin,
+    // and rays from all around aimed near them, with depths that end before, inside and beyond.
+    const char* objects[] = {
+        "intersection { sphere { <0, 0, -0.7>, 1 } sphere { <0, 0, 0.7>, 1 } rotate <0, 30, 20> }",
+        "difference { box { <-1, 0.01, -1>, <1, 2, 1> } cylinder { <0, 1, -2>, <0, 1, 2>, 0.6 } "
+        "sphere { <0, 2, 0>, 0.8 } }",
+        "merge { cylinder { <0, 0.01, 0>, <0, 2, 0>, 0.5 } sphere { <0, 2, 0>, 0.7 } }",
+        "union { box { -0.5, 0.5 rotate <20, 40, 0> translate x } torus { 1, 0.2 rotate 45 * z } }",
+        "intersection { plane { y, 0.3 } sphere { 0, 1 } box { -0.8, 0.8 rotate 10 * y } }",
+        "intersection { sphere { 0, 1 } sphere { 0.9 * x, 0.5 inverse } cone { -y, 0.6, y, 0.3 } }",
+        "sphere { 0, 1 clipped_by { plane { x, 0.2 } } }",
+        "sphere { 0, 1 scale <2, 0.5, 1> bounded_by { box { <-2, -0.5, -1>, <2, 0.5, 0.2> } } }",
+        "merge { sphere { -x, 0.6 } intersection { box { -0.4, 0.4 } sphere { 0.3 * y, 0.5 } } }",
+        "disc { 0, y, 1, 0.3 rotate 30 * x }",
+    };
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    for (const char* text : objects) {
+        const Setup s = load(text);
+        std::vector<exact::Ray> misses;
+        const exact::Primitive* top = nullptr;
+        int met = 0;
+        for (int i = 0; i < 8000; ++i) {
+            const Vec3 from = 4.0 * Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+            const Vec3 to = 1.6 * Vec3(uni(rng), uni(rng), uni(rng));
+            const exact::Ray ray{from, (to - from).normalized()};
+            const double far = 6.0 * std::abs(uni(rng));
+            exact::Hit hit;
+            if (!exactHit(s, ray, hit)) {
+                misses.push_back(ray);
+                continue;
+            }
+            top = hit.primitive->top;
+            if (hit.depth > far) continue;
+            ++met;
+            INFO(text << ": ray " << i << " meets it at depth " << hit.depth << " <= " << far);
+            REQUIRE(mayMeet(*top, ray, far));
+        }
+        REQUIRE(top);
+        // Not a test that passes everything: many rays that miss the object are ruled out (all of
+        // them beside a lens, 46 % beside a union of a box and a torus, whose box holds much more).
+        std::size_t ruledOut = 0;
+        for (const exact::Ray& ray : misses) ruledOut += !mayMeet(*top, ray, 10.0);
+        INFO(text << ": " << met << " rays met it, " << ruledOut << " of the " << misses.size()
+                  << " that miss it ruled out");
+        CHECK(met > 300);
+        CHECK(3 * ruledOut > misses.size());
+    }
 }
 
 TEST_CASE("error through a negative reflection exponent: colour^(1/E) falls, its bound holds either way", "[pencil]") {

@@ -3,6 +3,7 @@
 #include "LinearLighting.h"
 #include "ParaxialHit.h"
 #include "PencilVolume.h"
+#include "RayReach.h"
 #include "ShadingBound.h"
 
 #include <algorithm>
@@ -66,15 +67,15 @@ bool departs(const Primitive& p, ConstRaySet rays) {
     return true;
 }
 
-// No ray of the set meets the plane or sphere `p` inside the truncated cone `reach`, decided
-// ray by ray where the cone grazes it (camera rays just above the horizon, whose circular
-// cone dips below it far away; pencils beside a ball's silhouette, whose cone takes in its
-// rim). A ray stays in the cone up to the depth where its axial coordinate reaches the cone's
-// length (the truncation is axial: an oblique ray goes deeper than the length); it meets a
-// plane once, at the depth Primitive::intersect computes (the same expression), and a sphere
-// within its chord. Margins keep the answer on the safe side.
+// No ray of the set meets `p` inside the truncated cone `reach`, decided ray by ray where the
+// cone only grazes it (camera rays just above the horizon, whose circular cone dips below it
+// far away; pencils beside a ball's silhouette, whose cone takes in its rim; pencils of the
+// floor beside a CSG object, whose ball is much larger than its pieces). A ray stays in the
+// cone up to the depth where its axial coordinate reaches the cone's length (the truncation is
+// axial: an oblique ray goes deeper than the length); it meets a plane once, at the depth
+// Primitive::intersect computes (the same expression), anything else within the balls and
+// boxes that hold its surface (mayMeet). Margins keep the answer on the safe side.
 bool raysMiss(const Primitive& p, ConstRaySet rays, const RayCone& reach) {
-    if (!p.unrestricted() || p.inverted) return false; // (a plane, or a plain sphere below)
     auto depthIn = [&](const Ray& r) -> double { // the depth at which the ray leaves the truncated cone
         const double along = r.direction.dot(reach.axis);
         if (!(along > 0.1)) return INFINITY;
@@ -82,6 +83,7 @@ bool raysMiss(const Primitive& p, ConstRaySet rays, const RayCone& reach) {
         return t * (1.0 + 1e-9) + 1e-9 * (1.0 + reach.length);
     };
     if (p.kind == PrimitiveKind::Plane) {
+        if (!p.unrestricted() || p.inverted) return false;
         for (const PencilRay& r : rays) {
             const double far = depthIn(r.ray);
             double nd;
@@ -91,18 +93,8 @@ bool raysMiss(const Primitive& p, ConstRaySet rays, const RayCone& reach) {
         }
         return true;
     }
-    if (p.kind != PrimitiveKind::Sphere) return false;
-    const double r2 = p.radius * p.radius;
-    for (const PencilRay& r : rays) {
-        const double far = depthIn(r.ray);
-        const Vec3 oc = p.centre - r.ray.origin;
-        const double tca = oc.dot(r.ray.direction), oc2 = oc.squaredNorm();
-        const double halfChord2 = r2 - oc2 + tca * tca;
-        const double slack = 1e-9 * (r2 + oc2) + 1e-12;
-        if (halfChord2 < -slack) continue; // the line passes outside the ball
-        const double h = std::sqrt(std::max(halfChord2, 0.0)) + std::sqrt(slack);
-        if (tca + h >= -1e-9 * (1.0 + std::abs(tca)) && tca - h <= far) return false;
-    }
+    for (const PencilRay& r : rays)
+        if (mayMeet(p, r.ray, depthIn(r.ray))) return false;
     return true;
 }
 
