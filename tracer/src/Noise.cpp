@@ -239,18 +239,26 @@ Vec3 dnoise(const Vec3& p) {
     return r;
 }
 
+// POV-Ray keeps a turbulence's lambda and omega as floats (TURB's SNGL fields), and its octave
+// loops scale by those: 2.425 is 2.4249999523 there, which moves the higher octaves' noise by
+// 1e-7 and a wood grain's colour by up to 3e-4 (woods.inc's T_Wood35, lambda 2.425).
+namespace {
+double storedAsFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
+} // namespace
+
 double turbulence(const Vec3& p, const Turbulence& turb, int generator) {
     double value;
     if (generator > 1) value = std::clamp(2.0 * noise(p, generator) - 0.5, 0.0, 1.0);
     else value = noise(p, generator);
-    double l = turb.lambda, o = turb.omega;
+    const double lambda = storedAsFloat(turb.lambda), omega = storedAsFloat(turb.omega);
+    double l = lambda, o = omega;
     for (int i = 2; i <= turb.octaves; ++i) {
         Vec3 q = p * l;
         if (generator > 1) value += o * (2.0 * noise(q, generator) - 0.5);
         else value += o * noise(q, generator);
         if (i < turb.octaves) {
-            l *= turb.lambda;
-            o *= turb.omega;
+            l *= lambda;
+            o *= omega;
         }
     }
     return value;
@@ -258,15 +266,16 @@ double turbulence(const Vec3& p, const Turbulence& turb, int generator) {
 
 Vec3 dturbulence(const Vec3& p, const Turbulence& turb) {
     Vec3 result = dnoise(p);
-    double l = turb.lambda, o = turb.omega;
+    const double lambda = storedAsFloat(turb.lambda), omega = storedAsFloat(turb.omega);
+    double l = lambda, o = omega;
     for (int i = 2; i <= turb.octaves; ++i) {
         Vec3 v = dnoise(p * l);
         result.x() += o * v.x();
         result.y() += o * v.y();
         result.z() += o * v.z();
         if (i < turb.octaves) {
-            l *= turb.lambda;
-            o *= turb.omega;
+            l *= lambda;
+            o *= omega;
         }
     }
     return result;
