@@ -213,7 +213,8 @@ int renderCommand(std::vector<std::string> args) {
     // --threads bounds the whole of each frame: its render and the writing of its files.
     std::unique_ptr<tbb::global_control> limit;
     if (render.threads > 0)
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, render.threads);
+        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                      render.threads);
     for (int frameNo = animated ? first : 0; frameNo <= (animated ? last : 0); ++frameNo) {
         if (animated) {
             // clock runs from +KI at the first frame to +KF at the last; names get the frame

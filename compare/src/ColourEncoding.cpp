@@ -43,7 +43,8 @@ SrgbQuantiser::SrgbQuantiser(unsigned maxValue) : maxValue_(maxValue), least_(ma
         const std::uint32_t bits = lowBits_ + static_cast<std::uint32_t>(b << kBucketShift);
         float v;
         std::memcpy(&v, &bits, sizeof v);
-        first_[b] = static_cast<std::uint16_t>(std::upper_bound(least_.begin(), least_.end() - 1, v) - least_.begin() - 1);
+        const auto above = std::upper_bound(least_.begin(), least_.end() - 1, v); // the sentinel left out
+        first_[b] = static_cast<std::uint16_t>(above - least_.begin() - 1);
     }
     first_[buckets] = static_cast<std::uint16_t>(maxValue);
 }

@@ -186,9 +186,11 @@ std::vector<unsigned char> compressRows(const unsigned char* data, std::size_t r
     const std::size_t lineBytes = rowBytes + 1;
     std::vector<unsigned char> filtered(rows * lineBytes);
     // Bands of at least 1 MiB (a deflate call's fixed costs stay small), at most 64.
-    const std::size_t bandRows = std::max<std::size_t>((rows + 63) / 64, (std::size_t(1) << 20) / lineBytes + 1);
+    const std::size_t bandRows =
+        std::max<std::size_t>((rows + 63) / 64, (std::size_t(1) << 20) / lineBytes + 1);
     const std::size_t bands = (rows + bandRows - 1) / bandRows;
-    if (bandRows * lineBytes > UINT32_MAX / 2) throw ImageError("the image is too large for its PNG image data");
+    if (bandRows * lineBytes > UINT32_MAX / 2)
+        throw ImageError("the image is too large for its PNG image data");
     std::vector<std::vector<unsigned char>> out(bands);
     std::vector<char> failed(bands, 0);
     tbb::parallel_for(std::size_t(0), bands, [&](std::size_t band) {

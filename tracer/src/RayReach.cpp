@@ -29,7 +29,8 @@ struct Stretch {
             lo = INFINITY;
             return;
         }
-        const double h = std::sqrt(std::max(halfChord2, 0.0)) + std::sqrt(slack) + 1e-9 * (1.0 + std::abs(tca));
+        const double h =
+            std::sqrt(std::max(halfChord2, 0.0)) + std::sqrt(slack) + 1e-9 * (1.0 + std::abs(tca));
         lo = std::max(lo, tca - h);
         hi = std::min(hi, tca + h);
     }
