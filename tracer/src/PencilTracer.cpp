@@ -21,6 +21,8 @@ using exact::SecondaryRay;
 // would cost more than it saves (callgrind, 1280x960, 8x8 camera pencils: 16 -> 32 rays cut
 // 2-4 % of the instructions on the benchmark scenes).
 constexpr std::size_t kExactSet = 32;
+// Camera sets this small (a whole 8x8 camera pencil) whose proof failed are traced exactly.
+constexpr std::size_t kExactCameraSet = 64;
 // Candidate objects looked at before a set counts as too busy to prove.
 constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
 // Objects a set traced exactly may search through (a list this long costs about a BVH search).
@@ -379,7 +381,12 @@ void PencilTracer::split(RaySet rays, int level, const InteriorStack& interiors,
         y0 = std::min(y0, r.py);
         y1 = std::max(y1, r.py);
     }
-    if (x0 == x1 && y0 == y1) return traceExactly(rays, level, interiors, continued, colour, error, ctx);
+    // A camera pencil whose proof failed is traced exactly as a whole (through the objects its
+    // cone may meet) rather than in halves, whose proofs fail again where its silhouette or
+    // shadow runs through both (callgrind, 640x480: sphere_grid -2.1 %, the others -0.1 to
+    // -0.2 %; the same for secondary sets of up to 64 rays was 0.9 % more on csg_lenses).
+    if ((x0 == x1 && y0 == y1) || (camera && rays.size() <= kExactCameraSet))
+        return traceExactly(rays, level, interiors, continued, colour, error, ctx);
     ++ctx.stats.splits;
     bool alongX = x1 - x0 >= y1 - y0;
     int mid = alongX ? (x0 + x1) / 2 : (y0 + y1) / 2;
