@@ -237,13 +237,19 @@ std::shared_ptr<const TextureItem> layerTextures(const TextureItem& top, std::sh
                                       std::move(owned.value.normal)});
         below.insert(below.begin(), tex->value.below.begin(), tex->value.below.end());
         tex->value.below = std::move(below);
-        tex->unsupported.insert(tex->unsupported.end(), std::make_move_iterator(owned.unsupported.begin()),
-                                std::make_move_iterator(owned.unsupported.end()));
+        // The unsupported items in source order, the layers below (written first) before the
+        // top's: the top's few appended to theirs, which moving theirs after the top's at every
+        // layer made quadratic (20000 layers of a version 2.7 scene, each noting that layering
+        // is unsupported there: 1.6 s, 12 s under the fuzzer's sanitizers).
+        std::vector<Unsupported> notes = std::move(owned.unsupported);
+        notes.insert(notes.end(), std::make_move_iterator(tex->unsupported.begin()),
+                     std::make_move_iterator(tex->unsupported.end()));
+        tex->unsupported = std::move(notes);
         return tex;
     }
     tex->value.below.push_back(TextureLayer{under->value.pigment, under->value.finish, under->value.normal});
     tex->value.below.insert(tex->value.below.end(), under->value.below.begin(), under->value.below.end());
-    tex->unsupported.insert(tex->unsupported.end(), under->unsupported.begin(), under->unsupported.end());
+    tex->unsupported.insert(tex->unsupported.begin(), under->unsupported.begin(), under->unsupported.end());
     return tex;
 }
 

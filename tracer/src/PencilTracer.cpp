@@ -25,8 +25,10 @@ constexpr std::size_t kExactSet = 32;
 constexpr std::size_t kExactCameraSet = 64;
 // Candidate objects looked at before a set counts as too busy to prove.
 constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
-// Objects a set traced exactly may search through (a list this long costs about a BVH search).
-constexpr std::size_t kListLimit = 12;
+// Objects a set traced exactly may search through (a list this long costs about a BVH search:
+// callgrind, 640x480, with camera pencils traced whole, 8 against 12 cost 0.25-0.43 % less on
+// the benchmark scenes, 6 the same, 4 and 20 more; the images are the same).
+constexpr std::size_t kListLimit = 8;
 
 bool convexSimple(const Primitive& p) {
     return p.unrestricted() &&
