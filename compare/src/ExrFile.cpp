@@ -30,8 +30,9 @@ int writerThreads() {
     static std::once_flag made;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     std::call_once(made, [&] { Imf::setGlobalThreadCount(cores); });
-    const auto allowed = tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
-    return std::clamp(static_cast<int>(std::min<std::size_t>(allowed, 1024)), 1, cores);
+    const std::size_t allowed =
+        tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+    return static_cast<int>(std::clamp<std::size_t>(allowed, 1, static_cast<std::size_t>(cores)));
 }
 
 constexpr long kMaxSide = 1L << 16;

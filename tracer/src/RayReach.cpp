@@ -73,24 +73,25 @@ bool mayMeetWithin(const Primitive& p, const Ray& r, double far, int depth) {
     Stretch s;
     if (p.kind == PrimitiveKind::Sphere) {
         s.ball(p.centre, p.radius, r);
-    } else if (p.bounds.infinite()) {
-        return true;
-    } else if (p.boxBounded) { // tested only for rays meeting its box, but then all its hits count
-        s.box(p.bounds, r);
-        return !s.empty() && s.hi >= 0.0;
-    } else {
-        s.box(p.bounds, r);
-        if (!s.empty() && p.kind == PrimitiveKind::Intersection) {
-            if (p.inverted) return true;
-            for (const Primitive* c : p.children)
-                if (!s.empty()) narrowToRegion(*c, r, s, depth + 1);
-        } else if (!s.empty() && (p.kind == PrimitiveKind::Union || p.kind == PrimitiveKind::Merge)) {
-            if (p.inverted) return true;
-            if (!(s.hi >= 0.0 && s.lo <= far)) return false;
-            for (const Primitive* c : p.children)
-                if (mayMeetWithin(*c, r, far, depth + 1)) return true;
-            return false;
-        }
+        return !s.empty() && s.hi >= 0.0 && s.lo <= far;
+    }
+    if (p.bounds.infinite()) return true;
+    s.box(p.bounds, r);
+    if (s.empty()) return false;
+    // Tested only for rays meeting its box, but then all its hits count, beyond the box too.
+    if (p.boxBounded) return s.hi >= 0.0;
+    const bool csg = p.kind == PrimitiveKind::Intersection || p.kind == PrimitiveKind::Union ||
+                     p.kind == PrimitiveKind::Merge;
+    if (csg && p.inverted) return true;
+    if (s.hi < 0.0) return false;
+    if (p.kind == PrimitiveKind::Intersection) {
+        for (const Primitive* c : p.children)
+            if (!s.empty()) narrowToRegion(*c, r, s, depth + 1);
+    } else if (p.kind == PrimitiveKind::Union || p.kind == PrimitiveKind::Merge) {
+        if (s.lo > far) return false;
+        for (const Primitive* c : p.children)
+            if (mayMeetWithin(*c, r, far, depth + 1)) return true;
+        return false;
     }
     return !s.empty() && s.hi >= 0.0 && s.lo <= far;
 }
