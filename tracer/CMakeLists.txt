@@ -1,6 +1,7 @@
 add_library(pencil_tracer
   src/ErrorBudget.cpp
   src/CameraRay.cpp
+  src/Departure.cpp
   src/ExactTracer.cpp
   src/Fog.cpp
   src/GlyphShape.cpp

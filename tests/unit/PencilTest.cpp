@@ -2,6 +2,7 @@
 // rays against the system-matrix prediction must scale quadratically with the offset and stay
 // under the predicted bound; the shading bound must enclose the lighting of every point and
 // normal within the geometric bounds; the pencil volumes must never miss an object a ray meets.
+#include "Departure.h"
 #include "ErrorBudget.h"
 #include "ExactTracer.h"
 #include "ParaxialHit.h"
@@ -294,6 +295,115 @@ TEST_CASE("ray reach: no ray that meets an object within a depth is ruled out, a
         CHECK(met > 300);
         CHECK(3 * ruledOut > misses.size());
     }
+}
+
+TEST_CASE("departure: a ray known to leave an intersection or difference never meets it again", "[pencil]") {
+    // Rays from points on the object (its exact hits) and from anywhere around it, in every
+    // direction: whenever leavesIntersection says a ray leaves, a search of the object alone
+    // finds nothing along it; and it says so for most rays from the surface that do leave
+    // (all but those leaving through a hole, which may cross it and meet the object again).
+    struct Case {
+        const char* text;
+        double known; // the share of the leaving rays that must be known to leave
+    };
+    const Case objects[] = {
+        {"intersection { sphere { <0, 0, -0.7>, 1 } sphere { <0, 0, 0.7>, 1 } rotate <0, 30, 20> }", 0.98},
+        {"intersection { sphere { 0, 1 scale <1.5, 0.6, 1> rotate 20 * z } plane { y, 0.2 } sphere { x, 1.2 } }", 0.98},
+        {"intersection { plane { x, 0.5 } plane { -x, 0.5 } plane { y, 0.5 } plane { -y, 0.5 } sphere { 0, 0.8 } }", 0.98},
+        {"difference { box { <-1, 0.01, -1>, <1, 2, 1> } cylinder { <0, 1, -2>, <0, 1, 2>, 0.6 } "
+         "sphere { <0, 2, 0>, 0.8 } rotate <10, 20, 0> translate -y }", 0.85},
+        {"difference { sphere { 0, 1 } sphere { x, 0.5 } }", 0.93},
+    };
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    auto unit = [&] {
+        for (;;) {
+            Vec3 v(uni(rng), uni(rng), uni(rng));
+            if (v.squaredNorm() > 1e-4 && v.squaredNorm() <= 1.0) return Vec3(v.normalized());
+        }
+    };
+    std::vector<exact::Hit> scratch;
+    exact::RayCounters counters;
+    for (const Case& c : objects) {
+        const char* text = c.text;
+        const Setup s = load(text);
+        const exact::Primitive* object = nullptr;
+        int leaving = 0, known = 0, starts = 0;
+        for (int i = 0; i < 3000; ++i) {
+            const Vec3 from = 4.0 * unit();
+            exact::Hit hit;
+            if (!exactHit(s, exact::Ray{from, (1.2 * uni(rng) * unit() - from).normalized()}, hit)) continue;
+            object = hit.primitive->top;
+            ++starts;
+            const exact::Primitive* const only[] = {object};
+            // From the hit, and from a point near the object, in random directions.
+            const exact::Ray rays[] = {{hit.point, unit()}, {hit.point + 0.3 * unit(), unit()}};
+            for (int k = 0; k < 2; ++k) {
+                exact::Hit again;
+                const bool meets = s.geometry->nearestAmong(only, rays[k], exact::kBoundHuge, false, again, scratch, counters);
+                const bool leaves = leavesIntersection(*object, rays[k]);
+                INFO(text << ": ray " << i << "." << k << " meets it again at depth " << again.depth);
+                REQUIRE(!(leaves && meets));
+                if (k == 0 && !meets) {
+                    ++leaving;
+                    known += leaves;
+                }
+            }
+        }
+        INFO(text << ": " << known << " of the " << leaving << " rays that leave the surface known to");
+        CHECK(starts > 1000);
+        CHECK(known > c.known * leaving);
+    }
+    // No piece to leave: a lens of a sphere and a cylinder left through the cylinder, a
+    // union, a merge.
+    for (const char* text : {"intersection { sphere { 0, 1.2 } cylinder { -y, y, 0.5 } }",
+                             "union { sphere { 0, 1 } sphere { x, 0.5 } }",
+                             "merge { sphere { 0, 1 } sphere { x, 0.5 } }"}) {
+        const Setup s = load(text);
+        exact::Hit hit;
+        REQUIRE(exactHit(s, exact::Ray{Vec3(0, 0, -5), Vec3::UnitZ()}, hit));
+        CHECK_FALSE(leavesIntersection(*hit.primitive->top, exact::Ray{hit.point, -Vec3::UnitZ()}));
+        CHECK_FALSE(reachedFromOutside(*hit.primitive->top, hit, exact::Ray{Vec3(0, 0, -5), Vec3::UnitZ()}));
+    }
+}
+
+TEST_CASE("departure: a lit point on the outside of a lens casts no shadow on it", "[pencil]") {
+    // Rays from outside meet a lens from outside; shadow rays from those hits toward any light
+    // above their tangent plane find nothing of it. Rays from inside it meet it from inside,
+    // where their shadow rays toward the light behind do meet it.
+    const Setup s = load("intersection { sphere { <0, 0, -0.7>, 1 } sphere { <0, 0, 0.7>, 1 } plane { y, 0.5 } "
+                         "rotate <0, 30, 20> translate <1, 1, 0> }");
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    std::vector<exact::Hit> scratch;
+    exact::RayCounters counters;
+    int outside = 0, lit = 0, inside = 0;
+    for (int i = 0; i < 4000; ++i) {
+        const Vec3 from = Vec3(1, 1, 0) + 4.0 * Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+        const exact::Ray ray{from, (Vec3(1, 1, 0) + 0.8 * Vec3(uni(rng), uni(rng), uni(rng)) - from).normalized()};
+        exact::Hit hit;
+        if (!exactHit(s, ray, hit)) continue;
+        const exact::Primitive& lens = *hit.primitive->top;
+        REQUIRE(reachedFromOutside(lens, hit, ray));
+        ++outside;
+        const Vec3 n = exact::facingNormal(hit, ray);
+        const Vec3 light = Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+        if (n.dot(light) < 0.05) continue;
+        ++lit;
+        const std::vector<const exact::Primitive*> only{&lens};
+        INFO("hit " << i << " at " << hit.point.transpose() << ", light direction " << light.transpose());
+        REQUIRE_FALSE(s.geometry->occluded(exact::Ray{hit.point, light}, exact::kBoundHuge, &only, scratch, counters));
+        // From inside (the lens's middle) toward the same hit: met from inside.
+        const exact::Ray back{Vec3(1, 1, 0), (hit.point - Vec3(1, 1, 0)).normalized()};
+        exact::Hit within;
+        if (exactHit(s, back, within)) {
+            ++inside;
+            CHECK_FALSE(reachedFromOutside(lens, within, back));
+        }
+    }
+    CHECK(outside > 1500);
+    CHECK(lit > 500);
+    CHECK(inside > 500);
 }
 
 TEST_CASE("error through a negative reflection exponent: colour^(1/E) falls, its bound holds either way", "[pencil]") {

@@ -1,5 +1,6 @@
 #include "PencilTracer.h"
 
+#include "Departure.h"
 #include "LinearLighting.h"
 #include "ParaxialHit.h"
 #include "PencilVolume.h"
@@ -63,7 +64,13 @@ double outward(const Primitive& p, Vec3 q, Vec3 d) {
 }
 
 // Rays leaving a convex surface outward cannot meet it again (beyond the depth tolerances).
+// An intersection lies inside each of its pieces that is not inverted: a ray that stays
+// outside one of them never meets it (Departure.h; the lenses and the difference box of
+// csg_lenses, whose rays out toward the floor and the sky were otherwise kept from their
+// proofs by them).
 bool departs(const Primitive& p, ConstRaySet rays) {
+    if (p.kind == PrimitiveKind::Intersection)
+        return std::all_of(rays.begin(), rays.end(), [&](const PencilRay& r) { return leavesIntersection(p, r.ray); });
     if (!convexSimple(p)) return false;
     if (p.kind == PrimitiveKind::Plane) return true;
     for (const PencilRay& r : rays)
@@ -105,8 +112,15 @@ bool raysMiss(const Primitive& p, ConstRaySet rays, const RayCone& reach) {
 // Every hit is on the outside of a convex surface (its facing normal is the outward one), so
 // that a shadow ray leaving it toward a light on that side cannot meet it again. A plane has
 // no inside: a ray leaving it never returns.
+// An intersection as well, each hit on one of its pieces that holds it (Departure.h): a
+// shadow ray that leaves that piece outward never meets the intersection again.
 bool seenFromOutside(const Primitive& p, ConstRaySet rays, const std::vector<Hit>& hits,
                      const std::vector<char>& state) {
+    if (p.kind == PrimitiveKind::Intersection) {
+        for (std::size_t i = 0; i < rays.size(); ++i)
+            if (state[i] && !reachedFromOutside(p, hits[i], rays[i].ray)) return false;
+        return true;
+    }
     if (!convexSimple(p)) return false;
     if (p.kind == PrimitiveKind::Plane) return true;
     for (std::size_t i = 0; i < rays.size(); ++i)
@@ -787,7 +801,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
         precision.assign(n, INFINITY);
         if (outside)
             for (std::size_t i = 0; i < n; ++i)
-                if (state[i]) precision[i] = hitPrecision(surface, rays[i].ray, hits[i].point);
+                if (state[i]) precision[i] = hitPrecision(*hits[i].primitive, rays[i].ray, hits[i].point);
         for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
             const LightSource& light = scene_.lights[li];
             if (li < 64 && outsideSpotCone(light, centre, radius)) {

@@ -1,0 +1,22 @@
+#pragma once
+// Whether a ray that leaves a convex object can meet it again: the facts behind pencils that
+// leave an object (their proofs skip it) and its own shadows (a lit point on its outside casts
+// none on it).
+#include "Primitive.h"
+
+namespace pencil::pencils {
+
+// The ray cannot meet `p` at any depth from kMinIsectDepth on (where the nearest-hit search
+// begins), rounding included: `p` is an intersection (a difference too), which lies inside
+// each of its pieces that is not inverted, and the ray stays outside one of them that is a
+// sphere, an ellipsoid, a half-space or a box from that depth on. False for anything else.
+bool leavesIntersection(const exact::Primitive& p, const exact::Ray& ray);
+
+// The hit on an intersection (a difference too) lies on a piece that is not inverted, a
+// sphere or a half-space, which the ray reaches from outside, so that its facing normal is the
+// piece's outward one: a shadow ray leaving it toward a light on that side (cosine above zero)
+// leaves the piece, and with it the intersection, for good (the hit lies within a sphere's or
+// a plane's precision of the piece). False for anything else.
+bool reachedFromOutside(const exact::Primitive& p, const exact::Hit& hit, const exact::Ray& ray);
+
+} // namespace pencil::pencils
