@@ -67,6 +67,7 @@ void writeStatsJson(const std::string& path, const RenderStats& s, double parseS
         << ", \"background_rays\": " << s.pencil.backgroundRays
         << ", \"shadow_volumes_clear\": " << s.pencil.shadowVolumesClear
         << ", \"shadow_volumes_blocked\": " << s.pencil.shadowVolumesBlocked
+        << ", \"shadow_volumes_crossed\": " << s.pencil.shadowVolumesCrossed
         << ", \"lights_culled\": " << s.pencil.lightsCulled
         << ", \"matrices\": {\"transfer\": " << s.pencil.transferMatrices << ", \"surface\": " << s.pencil.surfaceMatrices
         << "}, \"retraced_pixels\": " << s.pencil.retracedPixels << "},\n"
@@ -319,7 +320,8 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          "lighting    %llu rays lit from a first-order model of their patch's light (%llu of them on flat "
                          "patches whose reflections provably meet nothing, sending no ray on)\n"
                          "matrices    %llu transfer, %llu surface\n"
-                         "shadows     %llu volumes clear, %llu with occluders; %llu lights culled (outside a spot cone or behind every point)\n",
+                         "shadows     %llu volumes clear, %llu with occluders, %llu crossing only the glass they leave; %llu lights culled "
+                         "(outside a spot cone or behind every point)\n",
                          static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
                          stats.tolerance, static_cast<unsigned long long>(p.paraxialHits),
                          static_cast<unsigned long long>(p.paraxialFallbacks), static_cast<unsigned long long>(p.surfaceHits),
@@ -330,6 +332,7 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          static_cast<unsigned long long>(p.surfaceMatrices),
                          static_cast<unsigned long long>(p.shadowVolumesClear),
                          static_cast<unsigned long long>(p.shadowVolumesBlocked),
+                         static_cast<unsigned long long>(p.shadowVolumesCrossed),
                          static_cast<unsigned long long>(p.lightsCulled));
         }
     }

@@ -406,6 +406,64 @@ TEST_CASE("departure: a lit point on the outside of a lens casts no shadow on it
     CHECK(inside > 500);
 }
 
+TEST_CASE("departure: a shadow ray from inside a ball known to cross it once does, as the shadow search counts",
+          "[pencil]") {
+    // Hits reached from inside a ball (rays from points within it) and lights all around,
+    // inside it too: wherever crossesOnce says the shadow ray crosses the ball once, a search
+    // of the ball alone finds exactly one hit between kSmallTolerance and the light, and none
+    // from there on; and it says so for most lights beyond the ball on the far side.
+    const Setup s = load("sphere { <0.3, 1, -0.2>, 1.1 }");
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    std::vector<exact::Hit> scratch;
+    exact::RayCounters counters;
+    const Vec3 centre(0.3, 1, -0.2);
+    int farSide = 0, known = 0;
+    for (int i = 0; i < 6000; ++i) {
+        const exact::Ray ray{centre + 1.05 * Vec3(uni(rng), uni(rng), uni(rng)) / std::sqrt(3.0),
+                             Vec3(uni(rng), uni(rng), uni(rng)).normalized()};
+        exact::Hit hit;
+        if (!exactHit(s, ray, hit)) continue;
+        const exact::Primitive& ball = *hit.primitive;
+        // Every other light near the tangent plane, where the chord is short (down to under
+        // kSmallTolerance, where the search finds no crossing at all).
+        const Vec3 inward = (centre - hit.point).normalized();
+        const Vec3 tangent = perpendicular(inward);
+        const Vec3 light = i % 2 ? Vec3(hit.point + 3.0 * (tangent + std::pow(10.0, -6.0 + 4.0 * std::abs(uni(rng))) * inward).normalized())
+                                 : Vec3(centre + (0.5 + 4.0 * std::abs(uni(rng))) * Vec3(uni(rng), uni(rng), uni(rng)).normalized());
+        const bool once = crossesOnce(ball, hit.point, 1e-15, light);
+        // The shadow search: nearest hits beyond kSmallTolerance, short of the light by as much.
+        const exact::Primitive* const only[] = {&ball};
+        exact::Ray shadow{hit.point, (light - hit.point).normalized()};
+        double remaining = (light - hit.point).norm();
+        int crossings = 0;
+        for (int k = 0; k < 4; ++k) {
+            exact::Hit h;
+            if (!s.geometry->nearestAmong(only, shadow, remaining, true, h, scratch, counters)) break;
+            if (!(h.depth < remaining - exact::kSmallTolerance && h.depth > exact::kSmallTolerance)) break;
+            ++crossings;
+            remaining -= h.depth;
+            shadow.origin = h.point;
+        }
+        INFO("hit " << i << " at " << hit.point.transpose() << ", light at " << light.transpose());
+        if (once) REQUIRE(crossings == 1);
+        if ((light - centre).norm() > 1.2 && inward.dot(shadow.direction) > 0.01) {
+            ++farSide;
+            known += once;
+        }
+    }
+    INFO(known << " of " << farSide << " lights beyond the far side known");
+    CHECK(farSide > 1000);
+    CHECK(known == farSide);
+    // Not a plain sphere: an inverted one, a clipped one.
+    for (const char* text : {"sphere { 0, 1 inverse }", "sphere { 0, 1 clipped_by { plane { y, 0.5 } } }"}) {
+        const Setup t = load(text);
+        exact::Hit hit;
+        REQUIRE(exactHit(t, exact::Ray{Vec3(0, 0, 0), -Vec3::UnitZ()}, hit));
+        CHECK_FALSE(crossesOnce(*hit.primitive, hit.point, 1e-15, Vec3(0, 0, 5)));
+    }
+}
+
 TEST_CASE("error through a negative reflection exponent: colour^(1/E) falls, its bound holds either way", "[pencil]") {
     // A floor reflecting a ball whose shading is shared with an error; the reflected colour
     // enters the floor's colour as c^(1/E) with E = -1. At a wide tolerance the error is kept

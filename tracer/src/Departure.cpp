@@ -87,4 +87,14 @@ bool reachedFromOutside(const exact::Primitive& p, const exact::Hit& hit, const 
     return piece.kind == PrimitiveKind::Sphere && (hit.point - piece.centre).dot(ray.direction) < 0.0;
 }
 
+bool crossesOnce(const exact::Primitive& sphere, const Vec3& point, double precision, const Vec3& light) {
+    if (!sphere.plainSphere()) return false;
+    const double r = sphere.radius, tolerance = exact::kSmallTolerance;
+    if (!((light - sphere.centre).norm() > r + 2.0 * tolerance)) return false;
+    const Vec3 toLight = (light - point).normalized();
+    const double chord = -2.0 * (point - sphere.centre).dot(toLight);
+    const double cosine = chord / (2.0 * r); // with the inward normal
+    return chord > 2.0 * tolerance && precision / cosine < 0.1 * tolerance;
+}
+
 } // namespace pencil::pencils

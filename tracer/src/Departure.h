@@ -19,4 +19,13 @@ bool leavesIntersection(const exact::Primitive& p, const exact::Ray& ray);
 // a plane's precision of the piece). False for anything else.
 bool reachedFromOutside(const exact::Primitive& p, const exact::Hit& hit, const exact::Ray& ray);
 
+// A shadow ray from `point`, an exact hit within `precision` of a plain sphere, toward a point
+// light at `light` meets the sphere exactly once as the exact shadow search counts hits
+// (ExactTracer::shadow: beyond kSmallTolerance from either end): it heads into the sphere
+// ((p - c).L < 0), so its roots are the point's own (within precision / cos of it, kept under
+// a tenth of kSmallTolerance) and the exit, a chord 2 |(p - c).L| away that is longer than
+// twice kSmallTolerance, and the light lies outside the sphere by more than that, beyond the
+// exit. False for anything else.
+bool crossesOnce(const exact::Primitive& sphere, const Vec3& point, double precision, const Vec3& light);
+
 } // namespace pencil::pencils

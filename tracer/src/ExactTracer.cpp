@@ -13,11 +13,6 @@ namespace {
 double max3(const Rgb& c) { return std::max({c[0], c[1], c[2]}); }
 double grey(const Rgb& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
 
-// What a surface lets through: (r f + t, g f + t, b f + t) of its pigment.
-Rgb transmitted(const Colour& c) {
-    return Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
-}
-
 // x^e by repeated squaring where e is a whole number up to 1024 (spot tightness, phong size,
 // brilliance, specular 1/roughness as scenes write them: glibc's pow was 8 % of the time on
 // glass_metal), else std::pow. Each squaring doubles the relative rounding error, so the
@@ -41,6 +36,10 @@ Rgb interiorFade(const Interior& in, double depth) {
 }
 
 } // namespace
+
+Rgb transmitted(const Colour& c) {
+    return Rgb(c.red * c.filter + c.transmit, c.green * c.filter + c.transmit, c.blue * c.filter + c.transmit);
+}
 
 double cubicSpline(double low, double high, double pos) {
     if (pos < low) return 0.0;
@@ -382,9 +381,17 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
     if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
     if (cosLight < kEpsilon) return Rgb::Zero(); // the light is behind the surface
 
-    if (!light.shadowless && !clear &&
-        !shadow(point, toLight, distance, interiors, lightColour, hints.occluders, counters, scratch))
-        return Rgb::Zero();
+    if (!light.shadowless && !clear) {
+        const auto index = static_cast<std::size_t>(&light - scene_.lights.data());
+        if (hints.crossedLights && index < 64 && (hints.crossedLights >> index & 1u)) {
+            // What shadow() would find: the one crossing, filtered as it filters it (a filter
+            // of zero ends in the same nothing as its full shadow).
+            lightColour *= *hints.crossedFilter;
+            if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
+        } else if (!shadow(point, toLight, distance, interiors, lightColour, hints.occluders, counters, scratch)) {
+            return Rgb::Zero();
+        }
+    }
     if (!((lightColour.abs() > kEpsilon).any())) return Rgb::Zero();
     const Rgb rgb = pigment.rgb();
     Rgb out = Rgb::Zero();

@@ -85,6 +85,11 @@ struct ShadowHints {
     std::uint64_t clearLights = 0;
     std::uint64_t culledLights = 0; // lights known to give nothing here (outside a spotlight's cone)
     const std::vector<const Primitive*>* occluders = nullptr;
+    // Lights whose shadow rays meet nothing but the shaded surface, each crossing it exactly
+    // once where it lets through *crossedFilter (zero where it lets through too little to
+    // count): the caller's proof (Departure.h's crossesOnce), standing in for shadow().
+    std::uint64_t crossedLights = 0;
+    const Rgb* crossedFilter = nullptr;
     // The caller adds the lights' part itself (LinearLighting): respond leaves it out of `local`
     // and gives the albedo it multiplies instead. Only for one-layer textures with a diffuse
     // finish of brilliance 1 and no highlights, where that part is albedo * sum of the lights.
@@ -99,6 +104,9 @@ struct LayerTerms {
     Rgb local = Rgb::Zero(), albedo = Rgb::Zero(), reflec = Rgb::Zero();
     double att = 1.0, reflectionScale = 0.0;
 };
+
+// What a surface of this pigment colour lets through: (r f + t, g f + t, b f + t).
+Rgb transmitted(const Colour& c);
 
 // The pigment's colour at a world point (solid colour or a pattern, Pattern.h).
 Colour pigmentAt(const Pigment& pigment, const Vec3& point);

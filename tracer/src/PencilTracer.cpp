@@ -209,6 +209,27 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
     return out;
 }
 
+// Every exact hit's shadow ray toward a point light crosses the ball it was shaded on, a
+// transparent one of one solid pigment and no fade, once, leaving it (Departure.h), where the
+// shading evaluates that light (its cosine kept with a margin); predicted hits give no
+// answer. Out of line: the light loop stays lean.
+[[gnu::noinline]] bool crossedOnly(const Primitive& ball, const LightSource& light, ConstRaySet rays,
+                                   const std::vector<Hit>& hits, const std::vector<char>& state,
+                                   const std::vector<Vec3>& normals) {
+    const bool clearGlass = ball.plainSphere() && oneLayer(ball) && ball.texture->pigment.kind == Pigment::Kind::Solid &&
+                            !(ball.interior && ball.interior->fadePower > 0.0 &&
+                              std::abs(ball.interior->fadeDistance) > exact::kEpsilon);
+    if (!clearGlass || light.parallel) return false;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+        if (!state[i]) continue;
+        if (state[i] != 1) return false;
+        const Vec3 toLight = (light.position - hits[i].point).normalized();
+        if (normals[i].dot(toLight) < exact::kEpsilon - 1e-12) continue;
+        if (!crossesOnce(ball, hits[i].point, hitPrecision(ball, rays[i].ray, hits[i].point), light.position)) return false;
+    }
+    return true;
+}
+
 } // namespace
 
 // Whether a checker pigment is the same for every point of a surface within a radius of a
@@ -865,6 +886,20 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                 }
                 if (complete && selfClear) found.erase(std::remove(found.begin(), found.end(), &surface), found.end());
                 clear = complete && found.empty();
+            }
+            // Seen from inside a glass ball, the ball is the only occluder: each shadow ray
+            // leaves it once, filtered by its one solid pigment (no fade on the way out), so
+            // the shadow search's answer is known without it.
+            if (!clear && complete && found.size() == 1 && found[0] == &surface && !surface.opaque && !bumpy &&
+                crossedOnly(surface, light, rays, hits, state, normals)) {
+                const Colour c = exact::pigmentAt(surface.texture->pigment, surface.centre); // solid: anywhere
+                const bool blocked = std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout;
+                f.crossedFilter = blocked ? Rgb(Rgb::Zero()) : exact::transmitted(c);
+                hints.crossedFilter = &f.crossedFilter;
+                hints.crossedLights |= std::uint64_t(1) << li;
+                ++ctx.stats.shadowVolumesCrossed;
+                allClear = false; // a filtered light: no bounded or modelled shading
+                continue;
             }
             if (clear) {
                 hints.clearLights |= std::uint64_t(1) << li;

@@ -106,6 +106,7 @@ void PencilStats::add(const PencilStats& o) {
     backgroundRays += o.backgroundRays;
     shadowVolumesClear += o.shadowVolumesClear;
     shadowVolumesBlocked += o.shadowVolumesBlocked;
+    shadowVolumesCrossed += o.shadowVolumesCrossed;
     lightsCulled += o.lightsCulled;
     transferMatrices += o.transferMatrices;
     surfaceMatrices += o.surfaceMatrices;

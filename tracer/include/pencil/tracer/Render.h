@@ -36,6 +36,7 @@ struct PencilStats {
                                         // coloured without sending a ray on
     std::uint64_t backgroundRays = 0;   // rays of sets that provably meet nothing
     std::uint64_t shadowVolumesClear = 0, shadowVolumesBlocked = 0;
+    std::uint64_t shadowVolumesCrossed = 0; // met only by the transparent ball shaded, each ray crossing it once
     std::uint64_t lightsCulled = 0;     // (set, light) pairs outside a spotlight's cone: not evaluated
     std::uint64_t transferMatrices = 0, surfaceMatrices = 0;
     std::uint64_t retracedPixels = 0;   // the sum of a pixel's bounds was over the tolerance: traced exactly
