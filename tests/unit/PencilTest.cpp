@@ -406,61 +406,115 @@ TEST_CASE("departure: a lit point on the outside of a lens casts no shadow on it
     CHECK(inside > 500);
 }
 
-TEST_CASE("departure: a shadow ray from inside a ball known to cross it once does, as the shadow search counts",
+namespace {
+
+// The hits of `object` that the exact shadow search counts from a point toward a light
+// (ExactTracer::shadow: nearest hits beyond kSmallTolerance, short of the light by as much,
+// each the start of the next search).
+int shadowCrossings(const Setup& s, const exact::Primitive& object, const Vec3& from, const Vec3& light) {
+    std::vector<exact::Hit> scratch;
+    exact::RayCounters counters;
+    const exact::Primitive* const only[] = {&object};
+    exact::Ray shadow{from, (light - from).normalized()};
+    double remaining = (light - from).norm();
+    int crossings = 0;
+    for (int k = 0; k < 4; ++k) {
+        exact::Hit h;
+        if (!s.geometry->nearestAmong(only, shadow, remaining, true, h, scratch, counters)) break;
+        if (!(h.depth < remaining - exact::kSmallTolerance && h.depth > exact::kSmallTolerance)) break;
+        ++crossings;
+        remaining -= h.depth;
+        shadow.origin = h.point;
+    }
+    return crossings;
+}
+
+} // namespace
+
+TEST_CASE("departure: a shadow ray from inside a ball or lens known to cross it once does, as the shadow search "
+          "counts",
           "[pencil]") {
-    // Hits reached from inside a ball (rays from points within it) and lights all around,
-    // inside it too: wherever crossesOnce says the shadow ray crosses the ball once, a search
-    // of the ball alone finds exactly one hit between kSmallTolerance and the light, and none
-    // from there on; and it says so for most lights beyond the ball on the far side.
-    const Setup s = load("sphere { <0.3, 1, -0.2>, 1.1 }");
+    // Hits reached from inside (rays from points within the object) and lights all around,
+    // inside it too, and near the tangent plane: wherever crossesOnce says the shadow ray
+    // crosses the object once, a search of it alone finds exactly one hit between
+    // kSmallTolerance and the light, and none from there on; and it says so for most lights
+    // well beyond the object on the far side.
+    struct Case {
+        const char* text;
+        double known; // the share of far lights that must be known (a lens's rims are left out)
+    };
+    const Case objects[] = {
+        {"sphere { <0.3, 1, -0.2>, 1.1 }", 1.0},
+        {"intersection { sphere { <0, 0, -0.7>, 1 } sphere { <0, 0, 0.7>, 1 } rotate <0, 30, 20> translate <0.3, 1, -0.2> }", 0.95},
+        {"intersection { sphere { <0, 0, -0.3>, 1 } sphere { <0, 0, 0.4>, 0.8 } sphere { <0.5, 0, 0>, 0.9 } "
+         "translate <0.3, 1, -0.2> }", 0.95},
+    };
     std::mt19937 rng(29);
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
     std::vector<exact::Hit> scratch;
     exact::RayCounters counters;
     const Vec3 centre(0.3, 1, -0.2);
-    int farSide = 0, known = 0;
-    for (int i = 0; i < 6000; ++i) {
-        const exact::Ray ray{centre + 1.05 * Vec3(uni(rng), uni(rng), uni(rng)) / std::sqrt(3.0),
-                             Vec3(uni(rng), uni(rng), uni(rng)).normalized()};
-        exact::Hit hit;
-        if (!exactHit(s, ray, hit)) continue;
-        const exact::Primitive& ball = *hit.primitive;
-        // Every other light near the tangent plane, where the chord is short (down to under
-        // kSmallTolerance, where the search finds no crossing at all).
-        const Vec3 inward = (centre - hit.point).normalized();
-        const Vec3 tangent = perpendicular(inward);
-        const Vec3 light = i % 2 ? Vec3(hit.point + 3.0 * (tangent + std::pow(10.0, -6.0 + 4.0 * std::abs(uni(rng))) * inward).normalized())
-                                 : Vec3(centre + (0.5 + 4.0 * std::abs(uni(rng))) * Vec3(uni(rng), uni(rng), uni(rng)).normalized());
-        const bool once = crossesOnce(ball, hit.point, 1e-15, light);
-        // The shadow search: nearest hits beyond kSmallTolerance, short of the light by as much.
-        const exact::Primitive* const only[] = {&ball};
-        exact::Ray shadow{hit.point, (light - hit.point).normalized()};
-        double remaining = (light - hit.point).norm();
-        int crossings = 0;
-        for (int k = 0; k < 4; ++k) {
-            exact::Hit h;
-            if (!s.geometry->nearestAmong(only, shadow, remaining, true, h, scratch, counters)) break;
-            if (!(h.depth < remaining - exact::kSmallTolerance && h.depth > exact::kSmallTolerance)) break;
-            ++crossings;
-            remaining -= h.depth;
-            shadow.origin = h.point;
+    for (const Case& c : objects) {
+        const Setup s = load(c.text);
+        int farSide = 0, known = 0, starts = 0;
+        for (int i = 0; i < 16000; ++i) {
+            const Vec3 from = centre + 0.6 * Vec3(uni(rng), uni(rng), uni(rng));
+            exact::Hit hit;
+            const exact::Ray ray{from, Vec3(uni(rng), uni(rng), uni(rng)).normalized()};
+            if (!exactHit(s, ray, hit) || !hit.primitive->top->inside(from)) continue;
+            const exact::Primitive& object = *hit.primitive->top;
+            const exact::Primitive& piece = *hit.primitive;
+            ++starts;
+            // Every other light near the tangent plane of the piece, where the chord is short
+            // (down to under kSmallTolerance, where the search finds no crossing at all).
+            const Vec3 inward = (piece.centre - hit.point).normalized();
+            const Vec3 tangent = perpendicular(inward);
+            const Vec3 light =
+                i % 2 ? Vec3(hit.point + 3.0 * (tangent + std::pow(10.0, -6.0 + 4.0 * std::abs(uni(rng))) * inward).normalized())
+                      : Vec3(centre + (0.5 + 4.0 * std::abs(uni(rng))) * Vec3(uni(rng), uni(rng), uni(rng)).normalized());
+            const bool once = crossesOnce(object, hit, 1e-14, light);
+            const int crossings = shadowCrossings(s, object, hit.point, light);
+            const Vec3 toLight = (light - hit.point).normalized();
+            INFO(c.text << ": hit " << i << " at " << hit.point.transpose() << ", light at " << light.transpose());
+            if (once) REQUIRE(crossings == 1);
+            if ((light - centre).norm() > 2.5 && inward.dot(toLight) > 0.05) {
+                ++farSide;
+                known += once;
+            }
         }
-        INFO("hit " << i << " at " << hit.point.transpose() << ", light at " << light.transpose());
-        if (once) REQUIRE(crossings == 1);
-        if ((light - centre).norm() > 1.2 && inward.dot(shadow.direction) > 0.01) {
-            ++farSide;
-            known += once;
-        }
+        INFO(c.text << ": " << known << " of " << farSide << " lights beyond the far side known, " << starts << " hits");
+        CHECK(farSide > 300);
+        CHECK(known >= c.known * farSide);
     }
-    INFO(known << " of " << farSide << " lights beyond the far side known");
-    CHECK(farSide > 1000);
-    CHECK(known == farSide);
-    // Not a plain sphere: an inverted one, a clipped one.
-    for (const char* text : {"sphere { 0, 1 inverse }", "sphere { 0, 1 clipped_by { plane { y, 0.5 } } }"}) {
+    // Shadow rays that leave a lens through its rim, or next to it, where rounding decides
+    // whether the search finds the exit at all: never said to cross once unless they do.
+    {
+        const Setup s = load("intersection { sphere { <0, 0, -0.7>, 1 } sphere { <0, 0, 0.7>, 1 } }");
+        const double rim = std::sqrt(1.0 - 0.49);
+        int rims = 0;
+        for (int i = 0; i < 4000; ++i) {
+            exact::Hit hit;
+            const exact::Ray ray{0.3 * Vec3(uni(rng), uni(rng), 0.5 * uni(rng)), Vec3(uni(rng), uni(rng), uni(rng)).normalized()};
+            if (!exactHit(s, ray, hit)) continue;
+            const double phi = M_PI * uni(rng), lift = std::pow(10.0, -13.0 + 5.0 * std::abs(uni(rng))) * (i % 2 ? 1 : -1);
+            const Vec3 edge(rim * std::cos(phi), rim * std::sin(phi), i % 3 ? lift : 0.0);
+            if ((edge - hit.point).norm() < 0.1) continue;
+            const Vec3 light = hit.point + 3.0 * (edge - hit.point).normalized();
+            const int crossings = shadowCrossings(s, *hit.primitive->top, hit.point, light);
+            ++rims;
+            INFO("rim ray " << i << " from " << hit.point.transpose() << " toward " << edge.transpose());
+            if (crossesOnce(*hit.primitive->top, hit, 1e-14, light)) REQUIRE(crossings == 1);
+        }
+        CHECK(rims > 1000);
+    }
+    // Neither a plain sphere nor an intersection of them: an inverted sphere, a clipped one, a
+    // lens with a plane.
+    for (const char* text : {"sphere { 0, 1 inverse }", "sphere { 0, 1 clipped_by { plane { y, 0.5 } } }",
+                             "intersection { sphere { 0, 1 } plane { z, 0.5 } }"}) {
         const Setup t = load(text);
         exact::Hit hit;
         REQUIRE(exactHit(t, exact::Ray{Vec3(0, 0, 0), -Vec3::UnitZ()}, hit));
-        CHECK_FALSE(crossesOnce(*hit.primitive, hit.point, 1e-15, Vec3(0, 0, 5)));
+        CHECK_FALSE(crossesOnce(*hit.primitive->top, hit, 1e-15, Vec3(0, 0, 5)));
     }
 }
 

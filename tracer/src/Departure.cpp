@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace pencil::pencils {
 
@@ -87,14 +88,57 @@ bool reachedFromOutside(const exact::Primitive& p, const exact::Hit& hit, const 
     return piece.kind == PrimitiveKind::Sphere && (hit.point - piece.centre).dot(ray.direction) < 0.0;
 }
 
-bool crossesOnce(const exact::Primitive& sphere, const Vec3& point, double precision, const Vec3& light) {
-    if (!sphere.plainSphere()) return false;
-    const double r = sphere.radius, tolerance = exact::kSmallTolerance;
-    if (!((light - sphere.centre).norm() > r + 2.0 * tolerance)) return false;
-    const Vec3 toLight = (light - point).normalized();
-    const double chord = -2.0 * (point - sphere.centre).dot(toLight);
-    const double cosine = chord / (2.0 * r); // with the inward normal
-    return chord > 2.0 * tolerance && precision / cosine < 0.1 * tolerance;
+bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precision, const Vec3& light) {
+    const bool ball = p.plainSphere();
+    if (!ball && !plainIntersection(p)) return false;
+    const std::span<const exact::Primitive* const> pieces =
+        ball ? std::span<const exact::Primitive* const>(&hit.primitive, 1) : std::span<const exact::Primitive* const>(p.children);
+    const exact::Primitive* own = hit.primitive;
+    if (ball ? own != &p : std::find(pieces.begin(), pieces.end(), own) == pieces.end()) return false;
+    constexpr double tolerance = exact::kSmallTolerance, eps = 4.0 * 1.1102230246251565e-16;
+    const Vec3 toLight = light - hit.point;
+    const double distance = toLight.norm();
+    const Vec3 L = toLight / distance;
+    if (ball) { // the common case, in fewer steps: no rims, and the exit as precise as the entry
+        const Vec3 v = hit.point - p.centre;
+        const double r = p.radius, b = v.dot(L), cosine = -b / r;
+        if (!(cosine > 0.0 && precision / cosine < 0.1 * tolerance)) return false;
+        const double exit = -b + std::sqrt(std::max(b * b - (v.squaredNorm() - r * r), 0.0));
+        // hitPrecision's terms from the point, with |v| <= 1.01 r (the point is on the ball)
+        // and |point| + exit + |centre| <= 2 |centre| + 3.01 r.
+        const double exitPrecision = eps * (2.03 * r * r / -b + 2.0 * p.centre.norm() + 3.01 * r);
+        return exit > 2.0 * tolerance && exit < distance - 2.0 * tolerance && v.squaredNorm() < 1.02 * r * r &&
+               exitPrecision / cosine < 0.1 * tolerance;
+    }
+    double exit = INFINITY;
+    const exact::Primitive* out = nullptr;
+    for (const exact::Primitive* piece : pieces) {
+        if (!piece->plainSphere()) return false;
+        const Vec3 v = hit.point - piece->centre;
+        const double r2 = piece->radius * piece->radius, b = v.dot(L), q = v.squaredNorm() - r2;
+        if (piece == own) {
+            const double cosine = -b / piece->radius; // with the inward normal
+            if (!(cosine > 0.0 && precision / cosine < 0.1 * tolerance)) return false;
+        } else if (!(q < -1e-9 * r2)) {
+            return false; // on or near another piece: a rim
+        }
+        const double far = -b + std::sqrt(std::max(b * b - q, 0.0));
+        if (far < exit) {
+            exit = far;
+            out = piece;
+        }
+    }
+    if (!(exit > 2.0 * tolerance && exit < distance - 2.0 * tolerance)) return false;
+    // The exit point, clearly inside every other piece, and how precisely the search finds it
+    // (as hitPrecision: the roots' cancellation over the half chord h, and o + t d).
+    const Vec3 at = hit.point + exit * L;
+    for (const exact::Primitive* piece : pieces)
+        if (piece != out && !((at - piece->centre).squaredNorm() < piece->radius * piece->radius * (1.0 - 1e-9))) return false;
+    const Vec3 v = hit.point - out->centre;
+    const double h = std::abs((at - out->centre).dot(L));
+    const double exitPrecision =
+        eps * ((v.squaredNorm() + out->radius * out->radius) / std::max(h, 1e-300) + hit.point.norm() + exit + out->centre.norm());
+    return exitPrecision / (h / out->radius) < 0.1 * tolerance;
 }
 
 } // namespace pencil::pencils

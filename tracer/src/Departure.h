@@ -19,13 +19,17 @@ bool leavesIntersection(const exact::Primitive& p, const exact::Ray& ray);
 // a plane's precision of the piece). False for anything else.
 bool reachedFromOutside(const exact::Primitive& p, const exact::Hit& hit, const exact::Ray& ray);
 
-// A shadow ray from `point`, an exact hit within `precision` of a plain sphere, toward a point
-// light at `light` meets the sphere exactly once as the exact shadow search counts hits
-// (ExactTracer::shadow: beyond kSmallTolerance from either end): it heads into the sphere
-// ((p - c).L < 0), so its roots are the point's own (within precision / cos of it, kept under
-// a tenth of kSmallTolerance) and the exit, a chord 2 |(p - c).L| away that is longer than
-// twice kSmallTolerance, and the light lies outside the sphere by more than that, beyond the
-// exit. False for anything else.
-bool crossesOnce(const exact::Primitive& sphere, const Vec3& point, double precision, const Vec3& light);
+// A shadow ray from `hit`, an exact hit within `precision` of its surface reached from
+// inside, toward a point light at `light` meets `p` exactly once as the exact shadow search
+// counts hits (ExactTracer::shadow: beyond kSmallTolerance from either end), where it leaves
+// it. `p` is a plain sphere or an intersection of plain spheres (convex: a ray inside leaves
+// it once, for good). The ray heads into the piece it starts on, so that piece's near root is
+// the point's own (within precision / cos of it, kept under a tenth of kSmallTolerance) and
+// the point lies clearly inside the other pieces (their near roots behind it); the exit, the
+// nearest far root, is farther than twice kSmallTolerance, lies clearly inside the other
+// pieces (no rim within rounding), is precise to a tenth of kSmallTolerance as the search's
+// next start, and comes before the light by more than twice kSmallTolerance. False for
+// anything else.
+bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precision, const Vec3& light);
 
 } // namespace pencil::pencils

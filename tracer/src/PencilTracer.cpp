@@ -209,23 +209,36 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
     return out;
 }
 
-// Every exact hit's shadow ray toward a point light crosses the ball it was shaded on, a
-// transparent one of one solid pigment and no fade, once, leaving it (Departure.h), where the
-// shading evaluates that light (its cosine kept with a margin); predicted hits give no
-// answer. Out of line: the light loop stays lean.
-[[gnu::noinline]] bool crossedOnly(const Primitive& ball, const LightSource& light, ConstRaySet rays,
+// Every exact hit's shadow ray toward a point light crosses the object it was shaded on once,
+// leaving it (Departure.h), where the shading evaluates that light (its cosine kept with a
+// margin); predicted hits give no answer. The object is a transparent ball or lens whose
+// surfaces all let through the same, one solid pigment with no fade (`pigment`: what they let
+// through). Out of line: the light loop stays lean.
+[[gnu::noinline]] bool crossedOnly(const Primitive& object, const LightSource& light, ConstRaySet rays,
                                    const std::vector<Hit>& hits, const std::vector<char>& state,
-                                   const std::vector<Vec3>& normals) {
-    const bool clearGlass = ball.plainSphere() && oneLayer(ball) && ball.texture->pigment.kind == Pigment::Kind::Solid &&
-                            !(ball.interior && ball.interior->fadePower > 0.0 &&
-                              std::abs(ball.interior->fadeDistance) > exact::kEpsilon);
-    if (!clearGlass || light.parallel) return false;
+                                   const std::vector<Vec3>& normals, Colour& pigment) {
+    if (light.parallel) return false;
+    const std::span<const Primitive* const> pieces = object.kind == PrimitiveKind::Intersection
+                                                         ? std::span<const Primitive* const>(object.children)
+                                                         : std::span<const Primitive* const>();
+    auto clearGlass = [](const Primitive& p) {
+        return !p.opaque && oneLayer(p) && p.texture->pigment.kind == Pigment::Kind::Solid &&
+               !(p.interior && p.interior->fadePower > 0.0 && std::abs(p.interior->fadeDistance) > exact::kEpsilon);
+    };
+    const Primitive& first = pieces.empty() ? object : *pieces[0];
+    if (!clearGlass(first)) return false;
+    pigment = exact::pigmentAt(first.texture->pigment, first.centre); // solid: anywhere
+    for (const Primitive* piece : pieces)
+        if (!clearGlass(*piece) || !(exact::transmitted(exact::pigmentAt(piece->texture->pigment, piece->centre)) ==
+                                     exact::transmitted(pigment)).all())
+            return false;
     for (std::size_t i = 0; i < rays.size(); ++i) {
         if (!state[i]) continue;
         if (state[i] != 1) return false;
         const Vec3 toLight = (light.position - hits[i].point).normalized();
         if (normals[i].dot(toLight) < exact::kEpsilon - 1e-12) continue;
-        if (!crossesOnce(ball, hits[i].point, hitPrecision(ball, rays[i].ray, hits[i].point), light.position)) return false;
+        if (!crossesOnce(object, hits[i], hitPrecision(*hits[i].primitive, rays[i].ray, hits[i].point), light.position))
+            return false;
     }
     return true;
 }
@@ -887,12 +900,12 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                 if (complete && selfClear) found.erase(std::remove(found.begin(), found.end(), &surface), found.end());
                 clear = complete && found.empty();
             }
-            // Seen from inside a glass ball, the ball is the only occluder: each shadow ray
+            // Seen from inside a glass ball or lens, it is the only occluder: each shadow ray
             // leaves it once, filtered by its one solid pigment (no fade on the way out), so
             // the shadow search's answer is known without it.
+            Colour c;
             if (!clear && complete && found.size() == 1 && found[0] == &surface && !surface.opaque && !bumpy &&
-                crossedOnly(surface, light, rays, hits, state, normals)) {
-                const Colour c = exact::pigmentAt(surface.texture->pigment, surface.centre); // solid: anywhere
+                crossedOnly(surface, light, rays, hits, state, normals, c)) {
                 const bool blocked = std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout;
                 f.crossedFilter = blocked ? Rgb(Rgb::Zero()) : exact::transmitted(c);
                 hints.crossedFilter = &f.crossedFilter;
