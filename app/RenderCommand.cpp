@@ -321,7 +321,7 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          "patches whose reflections provably meet nothing, sending no ray on)\n"
                          "matrices    %llu transfer, %llu surface\n"
                          "shadows     %llu volumes clear, %llu with occluders, %llu crossing only the glass they leave; %llu lights culled "
-                         "(outside a spot cone or behind every point)\n",
+                         "(outside a spot cone, behind every point or in an opaque ball's umbra)\n",
                          static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
                          stats.tolerance, static_cast<unsigned long long>(p.paraxialHits),
                          static_cast<unsigned long long>(p.paraxialFallbacks), static_cast<unsigned long long>(p.surfaceHits),

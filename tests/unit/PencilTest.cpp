@@ -518,6 +518,54 @@ TEST_CASE("departure: a shadow ray from inside a ball or lens known to cross it 
     }
 }
 
+TEST_CASE("pencil volumes: every shadow ray from a ball said to lie in a sphere's umbra meets the sphere", "[pencil]") {
+    // Balls behind a sphere as seen from a light, some wholly in its shadow, some across its
+    // edge, some in front of it: wherever inUmbra says so, shadow rays from points all through
+    // the ball (its surface too) toward the light meet the sphere as the shadow search counts;
+    // and it says so for most balls that lie well inside the umbra.
+    const Setup s = load("sphere { <0, 1, 0>, 0.8 }");
+    exact::Hit hit;
+    REQUIRE(exactHit(s, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()}, hit));
+    const exact::Primitive& sphere = *hit.primitive;
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    int said = 0, deep = 0, deepSaid = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const Vec3 light = sphere.centre + (2.0 + 15.0 * std::abs(uni(rng))) * Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+        const Vec3 axis = (sphere.centre - light).normalized();
+        const double along = (sphere.centre - light).norm() * (0.5 + 2.5 * std::abs(uni(rng)));
+        const Vec3 side = perpendicular(axis);
+        const double off = 2.0 * uni(rng), radius = 0.4 * std::abs(uni(rng)) + 1e-3;
+        const Vec3 centre = light + along * axis + off * side;
+        const bool umbra = inUmbra(light, centre, radius, sphere);
+        said += umbra;
+        // Well inside: the cone to the ball within 90 % of the sphere's angular radius, the ball
+        // beyond the sphere.
+        const double dB = (centre - light).norm(), dS = (sphere.centre - light).norm();
+        const double between = std::acos(std::clamp((centre - light).normalized().dot(axis), -1.0, 1.0));
+        if (dB - radius > dS + 0.01 && between + std::asin(radius / dB) < 0.9 * std::asin(sphere.radius / dS)) {
+            ++deep;
+            deepSaid += umbra;
+        }
+        if (!umbra) continue;
+        for (int k = 0; k < 20; ++k) {
+            const Vec3 u = Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+            const Vec3 point = centre + (k < 10 ? radius : radius * std::abs(uni(rng))) * u;
+            INFO("light " << light.transpose() << ", ball " << centre.transpose() << " radius " << radius << ", point "
+                          << point.transpose());
+            REQUIRE(shadowCrossings(s, sphere, point, light) >= 1);
+        }
+    }
+    INFO(said << " balls said to be in the umbra, " << deepSaid << " of " << deep << " well inside it");
+    CHECK(deep > 300);
+    CHECK(deepSaid == deep);
+    CHECK(said < 3000);
+    // Not a plain sphere: none.
+    const Setup clipped = load("sphere { <0, 1, 0>, 0.8 clipped_by { plane { y, 1.5 } } }");
+    REQUIRE(exactHit(clipped, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()}, hit));
+    CHECK_FALSE(inUmbra(Vec3(0, 10, 0), Vec3(0, -2, 0), 0.1, *hit.primitive));
+}
+
 TEST_CASE("error through a negative reflection exponent: colour^(1/E) falls, its bound holds either way", "[pencil]") {
     // A floor reflecting a ball whose shading is shared with an error; the reflected colour
     // enters the floor's colour as c^(1/E) with E = -1. At a wide tolerance the error is kept

@@ -914,6 +914,16 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                 allClear = false; // a filtered light: no bounded or modelled shading
                 continue;
             }
+            // Wholly in an opaque ball's umbra: the light gives nothing to this pencil, as if
+            // behind it (callgrind, 640x480: a third of sphere_grid's shadowed floor sets).
+            if (!clear && !light.parallel &&
+                std::any_of(found.begin(), found.end(), [&](const Primitive* o) {
+                    return o != &surface && o->opaque && inUmbra(light.position, centre, radius, *o);
+                })) {
+                hints.culledLights |= std::uint64_t(1) << li;
+                ++ctx.stats.lightsCulled;
+                continue;
+            }
             if (clear) {
                 hints.clearLights |= std::uint64_t(1) << li;
                 ++ctx.stats.shadowVolumesClear;

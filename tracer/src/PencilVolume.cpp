@@ -115,6 +115,17 @@ bool shadowCone(const Vec3& light, const Vec3& centre, double radius, RayCone& c
     return true;
 }
 
+bool inUmbra(const Vec3& light, const Vec3& centre, double radius, const Primitive& occluder) {
+    if (!occluder.plainSphere()) return false;
+    constexpr double tolerance = exact::kSmallTolerance;
+    const Vec3 toSphere = occluder.centre - light, toBall = centre - light;
+    const double dS = toSphere.norm(), dB = toBall.norm();
+    if (!(dS > occluder.radius + 2.0 * tolerance && radius < 0.9 * dB && dB - radius > dS + 2.0 * tolerance)) return false;
+    const double halfAngle = std::asin(radius / dB), angularRadius = std::asin(occluder.radius / dS);
+    const double between = std::acos(std::clamp(toBall.dot(toSphere) / (dB * dS), -1.0, 1.0));
+    return between + halfAngle < angularRadius - 1e-9;
+}
+
 bool ShadowCapsule::mayMeetBall(const Vec3& c, double r) const {
     if (!std::isfinite(r)) return true;
     double t = std::clamp((c - start).dot(direction), 0.0, length);

@@ -69,6 +69,15 @@ bool coneOfRays(const Items& items, RayOf rayOf, RayCone& cone) {
 // inside or too near the ball.
 bool shadowCone(const Vec3& light, const Vec3& centre, double radius, RayCone& cone);
 
+// Every shadow ray from the ball toward the point light meets the plain sphere `occluder`
+// where the shadow search counts hits (beyond kSmallTolerance from either end): the cone from
+// the light to the ball lies within the sphere's angular radius seen from the light (the axes'
+// angle plus the cone's half-angle under it), the light lies outside the sphere and the ball
+// farther from it than the sphere's centre, each by more than twice kSmallTolerance (so the
+// entry on the light's side, at most that far from the light, lies between). An opaque such
+// occluder leaves the light nothing to give anywhere in the ball: the umbra.
+bool inUmbra(const Vec3& light, const Vec3& centre, double radius, const Primitive& occluder);
+
 // The shadow rays of a parallel light from a ball of points: the ball swept along the light
 // direction over `length`.
 struct ShadowCapsule {

@@ -37,7 +37,8 @@ struct PencilStats {
     std::uint64_t backgroundRays = 0;   // rays of sets that provably meet nothing
     std::uint64_t shadowVolumesClear = 0, shadowVolumesBlocked = 0;
     std::uint64_t shadowVolumesCrossed = 0; // met only by the transparent ball shaded, each ray crossing it once
-    std::uint64_t lightsCulled = 0;     // (set, light) pairs outside a spotlight's cone: not evaluated
+    std::uint64_t lightsCulled = 0;     // (set, light) pairs outside a spotlight's cone, behind every point or in
+                                        // an opaque ball's umbra: not evaluated
     std::uint64_t transferMatrices = 0, surfaceMatrices = 0;
     std::uint64_t retracedPixels = 0;   // the sum of a pixel's bounds was over the tolerance: traced exactly
     void add(const PencilStats& o);
