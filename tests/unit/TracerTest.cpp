@@ -256,3 +256,40 @@ TEST_CASE("a matte scene traces no reflection or refraction rays, even with glas
     CHECK(stats.cameraRays == 32 * 24);
     CHECK(stats.shadowRays > 0);
 }
+
+TEST_CASE("tracing on from a ray's nearest hit gives what tracing the ray gives", "[tracer]") {
+    // traceFrom is trace() after its search: the same colour to the bit, for rays that meet
+    // glass, mirrors, a checker floor and shadows, at several trace levels.
+    auto p = test::parseText(R"(
+        #version 3.7;
+        global_settings { assumed_gamma 1.0 max_trace_level 6 }
+        camera { location <0, 2, -6> look_at <0, 1, 0> }
+        light_source { <-5, 8, -6> color rgb 1 }
+        light_source { <4, 6, -2> color rgb 0.5 spotlight point_at <0, 1, 0> radius 15 falloff 25 }
+        background { color rgb <0.5, 0.6, 0.8> }
+        plane { y, 0 pigment { checker color rgb 0.9 color rgb 0.1 } finish { reflection 0.1 } }
+        sphere { <0, 1, 0>, 1 pigment { color rgbf <1, 1, 1, 0.9> } finish { phong 0.8 reflection 0.1 }
+                 interior { ior 1.5 } }
+        sphere { <2, 0.6, 1>, 0.6 pigment { color rgb <0.8, 0.2, 0.2> } finish { reflection 0.5 } }
+        fog { distance 30 color rgb 0.7 }
+    )");
+    SceneGeometry g(p.scene);
+    ExactTracer tracer(p.scene, g);
+    std::vector<Hit> scratch;
+    RayCounters counters;
+    int hits = 0;
+    for (int i = 0; i < 400; ++i) {
+        const double x = -1.0 + 2.0 * (i % 20) / 19.0, y = -0.8 + 1.6 * (i / 20) / 19.0;
+        const Ray ray{Vec3(0, 2, -6), Vec3(x, y - 0.1, 1).normalized()};
+        for (int level : {0, 2}) {
+            const Rgb traced = tracer.trace(ray, 1.0, level, {}, false, counters, scratch);
+            Hit hit;
+            if (!g.nearest(ray, kBoundHuge, false, hit, scratch, counters)) continue;
+            ++hits;
+            const Rgb on = tracer.traceFrom(hit, ray, 1.0, level, {}, false, counters, scratch);
+            INFO("ray " << i << " at level " << level);
+            CHECK((on == traced).all());
+        }
+    }
+    CHECK(hits > 300);
+}

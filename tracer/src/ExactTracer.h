@@ -129,6 +129,11 @@ public:
     // POV-Ray's TraceRay: black past max_trace_level or below adc_bailout.
     Rgb trace(const Ray& ray, double weight, int level, const InteriorStack& interiors, bool continued,
               RayCounters& counters, std::vector<Hit>& scratch) const;
+    // The same from its nearest hit, found by the caller (a ray that meets nothing: miss()).
+    Rgb traceFrom(const Hit& hit, const Ray& ray, double weight, int level, const InteriorStack& interiors,
+                  bool continued, RayCounters& counters, std::vector<Hit>& scratch) const {
+        return fogged(ray, interiors, hit.depth, shade(hit, ray, weight, continued ? level : level + 1, interiors, counters, scratch));
+    }
 
     // The surface's response at a hit found for `ray` (level already counts this hit); a
     // given normal (facing the ray) replaces the primitive's own at the hit point. With an

@@ -30,6 +30,11 @@ constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
 // callgrind, 640x480, with camera pencils traced whole, 8 against 12 cost 0.25-0.43 % less on
 // the benchmark scenes, 6 the same, 4 and 20 more; the images are the same).
 constexpr std::size_t kListLimit = 8;
+// A set too busy for a list searches the whole scene ray by ray; the rays that meet one object
+// this often are shaded together as a set, the others traced on one by one (callgrind,
+// 640x480: sphere_grid and csg_lenses -0.7 % against all traced one by one; groups from 4
+// rays cost 1 % more on sphere_grid, from 16 0.2 % more; all shaded as sets 6 % more).
+constexpr long kGroupMin = 8;
 
 bool convexSimple(const Primitive& p) {
     return p.unrestricted() &&
@@ -297,50 +302,58 @@ PencilTracer::PencilTracer(const Scene& scene, const exact::SceneGeometry& geome
 void PencilTracer::traceExactly(ConstRaySet rays, int level, const InteriorStack& interiors,
                                 bool continued, Rgb* colour, Rgb* error, PencilContext& ctx) const {
     // A few rays together: the objects their cone may meet hold every ray's nearest hit, so
-    // each ray searches only those; the hits, grouped by object, are shaded as a proven set
-    // would be (shadow volumes, and their secondary rays traced as sets). Every hit is exact.
+    // each ray searches only those (or, where they are too many, the whole scene); the hits,
+    // grouped by object, are shaded as a proven set would be (shadow volumes, and their
+    // secondary rays traced as sets). Every hit is exact.
+    if (rays.size() < 2) {
+        for (const PencilRay& r : rays) {
+            colour[r.slot] = tracer_.trace(r.ray, r.weight, level, interiors, continued, ctx.rays, ctx.scratch);
+            error[r.slot] = Rgb::Zero();
+            ++ctx.stats.exactRays;
+        }
+        return;
+    }
     PencilFrame& f = ctx.frame();
     RayCone cone;
     std::vector<const Primitive*>& listed = f.listed;
-    if (rays.size() >= 2) {
-        listed.clear();
-        if (coneOfRays(rays, rayOf, cone) && geometry_.objectsMeeting(cone, false, kListLimit, listed)) {
-            const std::size_t n = rays.size();
-            f.listHits.resize(n);
-            f.listTops.assign(n, nullptr);
-            for (std::size_t i = 0; i < n; ++i) {
-                const PencilRay& r = rays[i];
-                ++ctx.stats.exactRays;
-                if (geometry_.nearestAmong(listed, r.ray, exact::kBoundHuge, false, f.listHits[i], ctx.scratch, ctx.rays)) {
-                    f.listTops[i] = f.listHits[i].primitive->top;
-                } else {
-                    colour[r.slot] = tracer_.miss(r.ray, interiors);
-                    error[r.slot] = Rgb::Zero();
-                }
-            }
-            for (std::size_t i = 0; i < n; ++i) {
-                const Primitive* top = f.listTops[i];
-                if (!top) continue;
-                f.groupRays.clear();
-                f.hits.clear();
-                for (std::size_t j = i; j < n; ++j)
-                    if (f.listTops[j] == top) {
-                        f.groupRays.push_back(rays[j]);
-                        f.hits.push_back(f.listHits[j]);
-                        f.listTops[j] = nullptr;
-                    }
-                f.state.assign(f.hits.size(), 1);
-                f.predicted.resize(f.hits.size());
-                f.subPencils.clear();
-                shadeHits(*top, f.groupRays, level, interiors, continued, colour, error, ctx);
-            }
-            return;
+    listed.clear();
+    const bool list = coneOfRays(rays, rayOf, cone) && geometry_.objectsMeeting(cone, false, kListLimit, listed);
+    const std::size_t n = rays.size();
+    f.listHits.resize(n);
+    f.listTops.assign(n, nullptr);
+    for (std::size_t i = 0; i < n; ++i) {
+        const PencilRay& r = rays[i];
+        ++ctx.stats.exactRays;
+        if (list ? geometry_.nearestAmong(listed, r.ray, exact::kBoundHuge, false, f.listHits[i], ctx.scratch, ctx.rays)
+                 : geometry_.nearest(r.ray, exact::kBoundHuge, false, f.listHits[i], ctx.scratch, ctx.rays)) {
+            f.listTops[i] = f.listHits[i].primitive->top;
+        } else {
+            colour[r.slot] = tracer_.miss(r.ray, interiors);
+            error[r.slot] = Rgb::Zero();
         }
     }
-    for (const PencilRay& r : rays) {
-        colour[r.slot] = tracer_.trace(r.ray, r.weight, level, interiors, continued, ctx.rays, ctx.scratch);
-        error[r.slot] = Rgb::Zero();
-        ++ctx.stats.exactRays;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Primitive* top = f.listTops[i];
+        if (!top) continue;
+        if (!list && std::count(f.listTops.begin() + static_cast<long>(i), f.listTops.end(), top) < kGroupMin) {
+            const PencilRay& r = rays[i]; // from its hit on, as ExactTracer::trace would go on
+            colour[r.slot] = tracer_.traceFrom(f.listHits[i], r.ray, r.weight, level, interiors, continued, ctx.rays, ctx.scratch);
+            error[r.slot] = Rgb::Zero();
+            f.listTops[i] = nullptr;
+            continue;
+        }
+        f.groupRays.clear();
+        f.hits.clear();
+        for (std::size_t j = i; j < n; ++j)
+            if (f.listTops[j] == top) {
+                f.groupRays.push_back(rays[j]);
+                f.hits.push_back(f.listHits[j]);
+                f.listTops[j] = nullptr;
+            }
+        f.state.assign(f.hits.size(), 1);
+        f.predicted.resize(f.hits.size());
+        f.subPencils.clear();
+        shadeHits(*top, f.groupRays, level, interiors, continued, colour, error, ctx);
     }
 }
 
