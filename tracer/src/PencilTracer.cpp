@@ -221,7 +221,8 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
 // through). Out of line: the light loop stays lean.
 [[gnu::noinline]] bool crossedOnly(const Primitive& object, const LightSource& light, ConstRaySet rays,
                                    const std::vector<Hit>& hits, const std::vector<char>& state,
-                                   const std::vector<Vec3>& normals, Colour& pigment) {
+                                   const std::vector<Vec3>& normals, const std::vector<double>& precision,
+                                   Colour& pigment) {
     if (light.parallel) return false;
     const std::span<const Primitive* const> pieces = object.kind == PrimitiveKind::Intersection
                                                          ? std::span<const Primitive* const>(object.children)
@@ -242,8 +243,7 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
         if (state[i] != 1) return false;
         const Vec3 toLight = (light.position - hits[i].point).normalized();
         if (normals[i].dot(toLight) < exact::kEpsilon - 1e-12) continue;
-        if (!crossesOnce(object, hits[i], hitPrecision(*hits[i].primitive, rays[i].ray, hits[i].point), light.position))
-            return false;
+        if (!crossesOnce(object, hits[i], precision[i], light.position)) return false;
     }
     return true;
 }
@@ -844,11 +844,18 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
         radius = radius * (1.0 + 1e-9) + 1e-12;
         const bool outside = seenFromOutside(surface, rays, hits, state);
         const bool bumpy = perturbed(surface);
+        // How precise each exact hit is (hitPrecision), worked out where a light first needs it.
         std::vector<double>& precision = f.precision;
-        precision.assign(n, INFINITY);
-        if (outside)
-            for (std::size_t i = 0; i < n; ++i)
-                if (state[i]) precision[i] = hitPrecision(*hits[i].primitive, rays[i].ray, hits[i].point);
+        bool precise = false;
+        auto precisions = [&]() -> const std::vector<double>& {
+            if (!precise) {
+                precision.resize(n);
+                for (std::size_t i = 0; i < n; ++i)
+                    precision[i] = state[i] ? hitPrecision(*hits[i].primitive, rays[i].ray, hits[i].point) : INFINITY;
+                precise = true;
+            }
+            return precision;
+        };
         for (std::size_t li = 0; li < scene_.lights.size(); ++li) {
             const LightSource& light = scene_.lights[li];
             if (li < 64 && outsideSpotCone(light, centre, radius)) {
@@ -902,15 +909,17 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                 // A convex surface seen from outside does not shadow its own lit side, where the
                 // exact hits are precise enough that a shadow ray cannot meet it again beyond
                 // the shadow tolerance (points with n.L under POV-Ray's epsilon cast none).
-                bool selfClear = outside && !bumpy;
+                const auto self = std::find(found.begin(), found.end(), &surface);
+                bool selfClear = complete && self != found.end() && outside && !bumpy;
+                const std::vector<double>* held = selfClear ? &precisions() : nullptr;
                 for (std::size_t i = 0; i < n && selfClear; ++i) {
                     if (!state[i]) continue;
                     double spread;
                     double c = cosine(i, spread);
                     if (c + spread < exact::kEpsilon) continue; // casts no shadow ray
-                    selfClear = precision[i] / std::max(c - spread, exact::kEpsilon) < 0.1 * exact::kSmallTolerance;
+                    selfClear = (*held)[i] / std::max(c - spread, exact::kEpsilon) < 0.1 * exact::kSmallTolerance;
                 }
-                if (complete && selfClear) found.erase(std::remove(found.begin(), found.end(), &surface), found.end());
+                if (selfClear) found.erase(self);
                 clear = complete && found.empty();
             }
             // Seen from inside a glass ball or lens, it is the only occluder: each shadow ray
@@ -918,7 +927,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
             // the shadow search's answer is known without it.
             Colour c;
             if (!clear && complete && found.size() == 1 && found[0] == &surface && !surface.opaque && !bumpy &&
-                crossedOnly(surface, light, rays, hits, state, normals, c)) {
+                crossedOnly(surface, light, rays, hits, state, normals, precisions(), c)) {
                 const bool blocked = std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout;
                 f.crossedFilter = blocked ? Rgb(Rgb::Zero()) : exact::transmitted(c);
                 hints.crossedFilter = &f.crossedFilter;
