@@ -320,7 +320,7 @@ int renderFrame(const std::string& scenePath, const std::string& output, ParseOp
                          "lighting    %llu rays lit from a first-order model of their patch's light (%llu of them on flat "
                          "patches whose reflections provably meet nothing, sending no ray on)\n"
                          "matrices    %llu transfer, %llu surface\n"
-                         "shadows     %llu volumes clear, %llu with occluders, %llu crossing only the glass they leave; %llu lights culled "
+                         "shadows     %llu volumes clear, %llu with occluders, %llu crossing only glass (the ball or lens shaded, or a ball in the way); %llu lights culled "
                          "(outside a spot cone, behind every point or in an opaque ball's umbra)\n",
                          static_cast<unsigned long long>(p.pencils), static_cast<unsigned long long>(p.splits),
                          stats.tolerance, static_cast<unsigned long long>(p.paraxialHits),

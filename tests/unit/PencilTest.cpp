@@ -518,6 +518,34 @@ TEST_CASE("departure: a shadow ray from inside a ball or lens known to cross it 
     }
 }
 
+namespace {
+
+// A light around a sphere and a ball of shaded points somewhere along its shadow: in it, across
+// its edge or in front of the sphere. `deep`: the cone from the light to the ball lies within
+// 90 % of the sphere's angular radius and the ball beyond the sphere's centre by `beyond`.
+struct BallNearSphere {
+    Vec3 light, centre;
+    double radius = 0;
+    bool deep = false;
+};
+
+BallNearSphere ballNearSphere(const exact::Primitive& sphere, std::mt19937& rng, double beyond) {
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    BallNearSphere b;
+    b.light = sphere.centre + (2.0 + 15.0 * std::abs(uni(rng))) * Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+    const Vec3 axis = (sphere.centre - b.light).normalized();
+    const double dS = (sphere.centre - b.light).norm();
+    const double off = 2.0 * uni(rng);
+    b.centre = b.light + dS * (0.5 + 2.5 * std::abs(uni(rng))) * axis + off * perpendicular(axis);
+    b.radius = 0.4 * std::abs(uni(rng)) + 1e-3;
+    const double dB = (b.centre - b.light).norm();
+    const double between = std::acos(std::clamp((b.centre - b.light).normalized().dot(axis), -1.0, 1.0));
+    b.deep = dB - b.radius > dS + beyond + 0.01 && between + std::asin(b.radius / dB) < 0.9 * std::asin(sphere.radius / dS);
+    return b;
+}
+
+} // namespace
+
 TEST_CASE("pencil volumes: every shadow ray from a ball said to lie in a sphere's umbra meets the sphere", "[pencil]") {
     // Balls behind a sphere as seen from a light, some wholly in its shadow, some across its
     // edge, some in front of it: wherever inUmbra says so, shadow rays from points all through
@@ -531,22 +559,13 @@ TEST_CASE("pencil volumes: every shadow ray from a ball said to lie in a sphere'
     std::uniform_real_distribution<double> uni(-1.0, 1.0);
     int said = 0, deep = 0, deepSaid = 0;
     for (int i = 0; i < 3000; ++i) {
-        const Vec3 light = sphere.centre + (2.0 + 15.0 * std::abs(uni(rng))) * Vec3(uni(rng), uni(rng), uni(rng)).normalized();
-        const Vec3 axis = (sphere.centre - light).normalized();
-        const double along = (sphere.centre - light).norm() * (0.5 + 2.5 * std::abs(uni(rng)));
-        const Vec3 side = perpendicular(axis);
-        const double off = 2.0 * uni(rng), radius = 0.4 * std::abs(uni(rng)) + 1e-3;
-        const Vec3 centre = light + along * axis + off * side;
+        const BallNearSphere b = ballNearSphere(sphere, rng, 0.0);
+        const Vec3 &light = b.light, &centre = b.centre;
+        const double radius = b.radius;
         const bool umbra = inUmbra(light, centre, radius, sphere);
         said += umbra;
-        // Well inside: the cone to the ball within 90 % of the sphere's angular radius, the ball
-        // beyond the sphere.
-        const double dB = (centre - light).norm(), dS = (sphere.centre - light).norm();
-        const double between = std::acos(std::clamp((centre - light).normalized().dot(axis), -1.0, 1.0));
-        if (dB - radius > dS + 0.01 && between + std::asin(radius / dB) < 0.9 * std::asin(sphere.radius / dS)) {
-            ++deep;
-            deepSaid += umbra;
-        }
+        deep += b.deep;
+        deepSaid += b.deep && umbra;
         if (!umbra) continue;
         for (int k = 0; k < 20; ++k) {
             const Vec3 u = Vec3(uni(rng), uni(rng), uni(rng)).normalized();
@@ -564,6 +583,50 @@ TEST_CASE("pencil volumes: every shadow ray from a ball said to lie in a sphere'
     const Setup clipped = load("sphere { <0, 1, 0>, 0.8 clipped_by { plane { y, 1.5 } } }");
     REQUIRE(exactHit(clipped, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()}, hit));
     CHECK_FALSE(inUmbra(Vec3(0, 10, 0), Vec3(0, -2, 0), 0.1, *hit.primitive));
+}
+
+TEST_CASE("pencil volumes: every shadow ray from a ball said to cross a glass sphere twice does", "[pencil]") {
+    // Balls behind a sphere as seen from a light, in its shadow, across its edge and in front
+    // of it: wherever crossesTwice says so, shadow rays from points all through the ball toward
+    // the light cross the sphere exactly twice as the shadow search counts; and it says so for
+    // most balls well inside the shadow, beyond the sphere.
+    const Setup s = load("sphere { <0, 1, 0>, 0.8 }");
+    exact::Hit hit;
+    REQUIRE(exactHit(s, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()}, hit));
+    const exact::Primitive& sphere = *hit.primitive;
+    std::mt19937 rng(37);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    int said = 0, deep = 0, deepSaid = 0;
+    for (int i = 0; i < 3000; ++i) {
+        const BallNearSphere b = ballNearSphere(sphere, rng, sphere.radius);
+        const Vec3 &light = b.light, &centre = b.centre;
+        const double radius = b.radius;
+        const bool twice = crossesTwice(light, centre, radius, sphere);
+        said += twice;
+        deep += b.deep;
+        deepSaid += b.deep && twice;
+        if (!twice) continue;
+        for (int k = 0; k < 20; ++k) {
+            const Vec3 u = Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+            const Vec3 point = centre + (k < 10 ? radius : radius * std::abs(uni(rng))) * u;
+            INFO("light " << light.transpose() << ", ball " << centre.transpose() << " radius " << radius << ", point "
+                          << point.transpose());
+            REQUIRE(shadowCrossings(s, sphere, point, light) == 2);
+        }
+    }
+    INFO(said << " balls said to be crossed twice, " << deepSaid << " of " << deep << " well inside the shadow");
+    CHECK(deep > 300);
+    CHECK(deepSaid == deep);
+    CHECK(said < 2500);
+    // Rays that graze the sphere (passing it `off` from its centre), where the chord is short:
+    // not said to cross twice; a little farther in, they are.
+    const Vec3 light(0, 1, -10);
+    auto beyond = [&](double off) { // 20 from the light along a ray passing `off` from the centre
+        const double sine = off / 10.0;
+        return Vec3(light + 20.0 * Vec3(sine, 0, std::sqrt(1.0 - sine * sine)));
+    };
+    for (double off : {0.799998, 0.8 - 1e-9}) CHECK_FALSE(crossesTwice(light, beyond(off), 1e-6, sphere));
+    for (double off : {0.79, 0.7999}) CHECK(crossesTwice(light, beyond(off), 1e-6, sphere));
 }
 
 TEST_CASE("error through a negative reflection exponent: colour^(1/E) falls, its bound holds either way", "[pencil]") {

@@ -384,10 +384,15 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
     if (!light.shadowless && !clear) {
         const auto index = static_cast<std::size_t>(&light - scene_.lights.data());
         if (hints.crossedLights && index < 64 && (hints.crossedLights >> index & 1u)) {
-            // What shadow() would find: the one crossing, filtered as it filters it (a filter
-            // of zero ends in the same nothing as its full shadow).
-            lightColour *= *hints.crossedFilter;
+            // What shadow() would find: the crossings, each filtered as it filters them (a
+            // filter of zero ends in the same nothing as its full shadow).
+            const Rgb& filter = hints.crossedFilters[index];
+            lightColour *= filter;
             if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
+            if (hints.crossedTwice >> index & 1u) {
+                lightColour *= filter;
+                if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
+            }
         } else if (!shadow(point, toLight, distance, interiors, lightColour, hints.occluders, counters, scratch)) {
             return Rgb::Zero();
         }

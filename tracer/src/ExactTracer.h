@@ -85,11 +85,12 @@ struct ShadowHints {
     std::uint64_t clearLights = 0;
     std::uint64_t culledLights = 0; // lights known to give nothing here (outside a spotlight's cone)
     const std::vector<const Primitive*>* occluders = nullptr;
-    // Lights whose shadow rays meet nothing but the shaded surface, each crossing it exactly
-    // once where it lets through *crossedFilter (zero where it lets through too little to
-    // count): the caller's proof (Departure.h's crossesOnce), standing in for shadow().
-    std::uint64_t crossedLights = 0;
-    const Rgb* crossedFilter = nullptr;
+    // Lights whose shadow rays meet one transparent object and nothing else, each crossing
+    // its surface once, or twice where crossedTwice says so, at points that let through
+    // crossedFilters[light] (zero where that is too little to count): the caller's proof
+    // (Departure.h's crossesOnce, PencilVolume.h's crossesTwice), standing in for shadow().
+    std::uint64_t crossedLights = 0, crossedTwice = 0;
+    const Rgb* crossedFilters = nullptr; // by light
     // The caller adds the lights' part itself (LinearLighting): respond leaves it out of `local`
     // and gives the albedo it multiplies instead. Only for one-layer textures with a diffuse
     // finish of brilliance 1 and no highlights, where that part is albedo * sum of the lights.

@@ -219,6 +219,13 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
 // margin); predicted hits give no answer. The object is a transparent ball or lens whose
 // surfaces all let through the same, one solid pigment with no fade (`pigment`: what they let
 // through). Out of line: the light loop stays lean.
+// Glass that filters every shadow ray crossing it alike: transparent, one layer, a solid
+// pigment, no fade (which would depend on the distance travelled inside).
+bool clearGlass(const Primitive& p) {
+    return !p.opaque && oneLayer(p) && p.texture->pigment.kind == Pigment::Kind::Solid &&
+           !(p.interior && p.interior->fadePower > 0.0 && std::abs(p.interior->fadeDistance) > exact::kEpsilon);
+}
+
 [[gnu::noinline]] bool crossedOnly(const Primitive& object, const LightSource& light, ConstRaySet rays,
                                    const std::vector<Hit>& hits, const std::vector<char>& state,
                                    const std::vector<Vec3>& normals, const std::vector<double>& precision,
@@ -227,10 +234,6 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
     const std::span<const Primitive* const> pieces = object.kind == PrimitiveKind::Intersection
                                                          ? std::span<const Primitive* const>(object.children)
                                                          : std::span<const Primitive* const>();
-    auto clearGlass = [](const Primitive& p) {
-        return !p.opaque && oneLayer(p) && p.texture->pigment.kind == Pigment::Kind::Solid &&
-               !(p.interior && p.interior->fadePower > 0.0 && std::abs(p.interior->fadeDistance) > exact::kEpsilon);
-    };
     const Primitive& first = pieces.empty() ? object : *pieces[0];
     if (!clearGlass(first)) return false;
     pigment = exact::pigmentAt(first.texture->pigment, first.centre); // solid: anywhere
@@ -925,13 +928,21 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
             // Seen from inside a glass ball or lens, it is the only occluder: each shadow ray
             // leaves it once, filtered by its one solid pigment (no fade on the way out), so
             // the shadow search's answer is known without it.
+            // Beyond a glass ball from the light, wholly in its shadow and nothing else in the
+            // way: each shadow ray crosses it twice, in and out (PencilVolume.h).
             Colour c;
-            if (!clear && complete && found.size() == 1 && found[0] == &surface && !surface.opaque && !bumpy &&
-                crossedOnly(surface, light, rays, hits, state, normals, precisions(), c)) {
+            const bool once = !clear && complete && found.size() == 1 && found[0] == &surface && !surface.opaque &&
+                              !bumpy && crossedOnly(surface, light, rays, hits, state, normals, precisions(), c);
+            const bool twice = !once && !clear && complete && found.size() == 1 && found[0] != &surface &&
+                               !found[0]->opaque && !light.parallel && clearGlass(*found[0]) &&
+                               crossesTwice(light.position, centre, radius, *found[0]);
+            if (twice) c = exact::pigmentAt(found[0]->texture->pigment, found[0]->centre); // solid: anywhere
+            if (once || twice) {
                 const bool blocked = std::abs(c.filter) + std::abs(c.transmit) < scene_.settings.adcBailout;
-                f.crossedFilter = blocked ? Rgb(Rgb::Zero()) : exact::transmitted(c);
-                hints.crossedFilter = &f.crossedFilter;
+                f.crossedFilters[li] = blocked ? Rgb(Rgb::Zero()) : exact::transmitted(c);
+                hints.crossedFilters = f.crossedFilters.data();
                 hints.crossedLights |= std::uint64_t(1) << li;
+                if (twice) hints.crossedTwice |= std::uint64_t(1) << li;
                 ++ctx.stats.shadowVolumesCrossed;
                 allClear = false; // a filtered light: no bounded or modelled shading
                 continue;

@@ -47,7 +47,7 @@ using ConstRaySet = std::span<const PencilRay>;
 // (a set's arrays are live while its split halves and secondary rays are traced one level
 // deeper).
 struct PencilFrame {
-    Rgb crossedFilter = Rgb::Ones(); // what the ball shaded lets through to its crossed lights
+    std::array<Rgb, 64> crossedFilters; // by light: what the glass crossed lets through (ShadowHints)
     struct Group { // secondary rays of one kind and interior stack, traced as one set
         exact::SecondaryRay::Kind kind;
         const Interior* interior;

@@ -126,6 +126,30 @@ bool inUmbra(const Vec3& light, const Vec3& centre, double radius, const Primiti
     return between + halfAngle < angularRadius - 1e-9;
 }
 
+bool crossesTwice(const Vec3& light, const Vec3& centre, double radius, const Primitive& glass) {
+    if (!glass.plainSphere()) return false;
+    constexpr double tolerance = exact::kSmallTolerance, eps = 4.0 * 1.1102230246251565e-16;
+    const double r = glass.radius;
+    const Vec3 toSphere = glass.centre - light, toBall = centre - light;
+    const double dS = toSphere.norm(), dB = toBall.norm();
+    if (!(dS > r + 2.0 * tolerance && radius < 0.9 * dB && dB - radius > dS + r + 2.0 * tolerance)) return false;
+    // The widest ray's angle from the axis to the centre, and its distance from the centre.
+    const double halfAngle = std::asin(radius / dB);
+    const double between = std::acos(std::clamp(toBall.dot(toSphere) / (dB * dS), -1.0, 1.0));
+    const double widest = between + halfAngle;
+    if (!(widest < 0.5 * M_PI)) return false;
+    const double offAxis = dS * std::sin(widest) * (1.0 + 1e-9);
+    const double halfChord2 = r * r - offAxis * offAxis;
+    if (!(halfChord2 > 4.0 * tolerance * tolerance)) return false; // every half chord over twice the tolerance
+    // The least cosine at either crossing (half chord over radius), and hitPrecision's terms
+    // with the longest distances a shadow ray of the ball has, from the ball and from the sphere.
+    const double cosine = std::sqrt(halfChord2) / r;
+    const double far = dB + radius, sphereNorm = glass.centre.norm();
+    const double fromBall = ((far + dS) * (far + dS) + r * r) / (r * cosine) + centre.norm() + radius + far + sphereNorm;
+    const double fromSphere = 2.0 * r / cosine + 2.0 * sphereNorm + 3.0 * r;
+    return eps * std::max(fromBall, fromSphere) / cosine < 0.1 * tolerance;
+}
+
 bool ShadowCapsule::mayMeetBall(const Vec3& c, double r) const {
     if (!std::isfinite(r)) return true;
     double t = std::clamp((c - start).dot(direction), 0.0, length);

@@ -78,6 +78,15 @@ bool shadowCone(const Vec3& light, const Vec3& centre, double radius, RayCone& c
 // occluder leaves the light nothing to give anywhere in the ball: the umbra.
 bool inUmbra(const Vec3& light, const Vec3& centre, double radius, const Primitive& occluder);
 
+// Every shadow ray from the ball toward the point light crosses the plain sphere `glass`
+// twice where the shadow search counts hits, and nothing of it else: the ball lies beyond the
+// whole sphere from the light, and the light outside it, each by more than twice
+// kSmallTolerance; the cone to the ball stays far enough inside the sphere's angular radius
+// that every chord is longer than twice kSmallTolerance; and the hits are precise enough
+// (within a tenth of kSmallTolerance along the ray at the shallowest crossing) that each
+// search that starts on the sphere finds its own start behind it.
+bool crossesTwice(const Vec3& light, const Vec3& centre, double radius, const Primitive& glass);
+
 // The shadow rays of a parallel light from a ball of points: the ball swept along the light
 // direction over `length`.
 struct ShadowCapsule {

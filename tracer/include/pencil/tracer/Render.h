@@ -36,7 +36,8 @@ struct PencilStats {
                                         // coloured without sending a ray on
     std::uint64_t backgroundRays = 0;   // rays of sets that provably meet nothing
     std::uint64_t shadowVolumesClear = 0, shadowVolumesBlocked = 0;
-    std::uint64_t shadowVolumesCrossed = 0; // met only by the transparent ball shaded, each ray crossing it once
+    std::uint64_t shadowVolumesCrossed = 0; // met only by one glass ball or lens, each ray crossing it
+                                            // once (the one shaded) or twice (one in the way)
     std::uint64_t lightsCulled = 0;     // (set, light) pairs outside a spotlight's cone, behind every point or in
                                         // an opaque ball's umbra: not evaluated
     std::uint64_t transferMatrices = 0, surfaceMatrices = 0;
