@@ -214,11 +214,6 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
     return out;
 }
 
-// Every exact hit's shadow ray toward a point light crosses the object it was shaded on once,
-// leaving it (Departure.h), where the shading evaluates that light (its cosine kept with a
-// margin); predicted hits give no answer. The object is a transparent ball or lens whose
-// surfaces all let through the same, one solid pigment with no fade (`pigment`: what they let
-// through). Out of line: the light loop stays lean.
 // Glass that filters every shadow ray crossing it alike: transparent, one layer, a solid
 // pigment, no fade (which would depend on the distance travelled inside).
 bool clearGlass(const Primitive& p) {
@@ -226,6 +221,11 @@ bool clearGlass(const Primitive& p) {
            !(p.interior && p.interior->fadePower > 0.0 && std::abs(p.interior->fadeDistance) > exact::kEpsilon);
 }
 
+// Every exact hit's shadow ray toward a point light crosses the object it was shaded on once,
+// leaving it (Departure.h), where the shading evaluates that light (its cosine kept with a
+// margin); predicted hits give no answer. The object is a transparent ball or lens whose
+// surfaces all let through the same, one solid pigment with no fade (`pigment`: what they let
+// through). Out of line: the light loop stays lean.
 [[gnu::noinline]] bool crossedOnly(const Primitive& object, const LightSource& light, ConstRaySet rays,
                                    const std::vector<Hit>& hits, const std::vector<char>& state,
                                    const std::vector<Vec3>& normals, const std::vector<double>& precision,
