@@ -106,7 +106,7 @@ bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precis
         const double exit = -b + std::sqrt(std::max(b * b - (v.squaredNorm() - r * r), 0.0));
         // hitPrecision's terms from the point, with |v| <= 1.01 r (the point is on the ball)
         // and |point| + exit + |centre| <= 2 |centre| + 3.01 r.
-        const double exitPrecision = eps * (2.03 * r * r / -b + 2.0 * p.centre.norm() + 3.01 * r);
+        const double exitPrecision = eps * (2.03 * r * r / -b + 2.0 * p.centre.lpNorm<1>() + 3.01 * r);
         return exit > 2.0 * tolerance && exit < distance - 2.0 * tolerance && v.squaredNorm() < 1.02 * r * r &&
                exitPrecision / cosine < 0.1 * tolerance;
     }
@@ -137,7 +137,8 @@ bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precis
     const Vec3 v = hit.point - out->centre;
     const double h = std::abs((at - out->centre).dot(L));
     const double exitPrecision =
-        eps * ((v.squaredNorm() + out->radius * out->radius) / std::max(h, 1e-300) + hit.point.norm() + exit + out->centre.norm());
+        eps * ((v.squaredNorm() + out->radius * out->radius) / std::max(h, 1e-300) + hit.point.lpNorm<1>() + exit +
+               out->centre.lpNorm<1>()); // (1-norms: no smaller than the lengths)
     return exitPrecision / (h / out->radius) < 0.1 * tolerance;
 }
 

@@ -138,17 +138,18 @@ bool seenFromOutside(const Primitive& p, ConstRaySet rays, const std::vector<Hit
 // cancellation in n.o + d; both lose (|o| + t) eps in o + t d. A shadow ray toward a light at
 // cosine c from a point inside by E meets the surface again at depth E / c: the self-shadow
 // argument below holds only where that stays under the shadow tolerance. Other kinds: none.
+// (The lengths are taken as their 1-norms, at most sqrt(3) more and no square root each.)
 double hitPrecision(const Primitive& p, const Ray& ray, const Vec3& hit) {
     constexpr double eps = 4.0 * 1.1102230246251565e-16;
-    double t = (hit - ray.origin).norm();
+    const double t = (hit - ray.origin).lpNorm<1>(), o = ray.origin.lpNorm<1>();
     if (p.kind == PrimitiveKind::Sphere) {
         double h = std::abs((hit - p.centre).dot(ray.direction));
-        return eps * (((ray.origin - p.centre).squaredNorm() + p.radius * p.radius) / std::max(h, 1e-300) +
-                      ray.origin.norm() + t + p.centre.norm());
+        return eps * (((ray.origin - p.centre).squaredNorm() + p.radius * p.radius) / std::max(h, 1e-300) + o + t +
+                      p.centre.lpNorm<1>());
     }
     if (p.kind == PrimitiveKind::Plane) {
         double nd = std::abs(p.normal.dot(ray.direction));
-        return eps * ((std::abs(p.normal.dot(ray.origin)) + std::abs(p.planeD)) / std::max(nd, 1e-300) + ray.origin.norm() + t);
+        return eps * ((std::abs(p.normal.dot(ray.origin)) + std::abs(p.planeD)) / std::max(nd, 1e-300) + o + t);
     }
     return INFINITY;
 }
