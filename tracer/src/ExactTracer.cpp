@@ -18,7 +18,8 @@ double grey(const Rgb& c) { return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]; }
 // glass_metal), else std::pow. Each squaring doubles the relative rounding error, so the
 // product is within about e ulps of x^e: below 1.2e-13 relative, far under any output step.
 double power(double x, double e) {
-    if (!(e >= 0.0 && e <= 1024.0 && e == std::floor(e))) return std::pow(x, e);
+    // (Whole where truncation keeps it: no call to floor, which is a library call on x86-64.)
+    if (!(e >= 0.0 && e <= 1024.0 && static_cast<double>(static_cast<unsigned>(e)) == e)) return std::pow(x, e);
     double result = 1.0, square = x;
     for (unsigned n = static_cast<unsigned>(e); n; n >>= 1) {
         if (n & 1u) result *= square;
