@@ -245,8 +245,11 @@ bool clearGlass(const Primitive& p) {
     for (std::size_t i = 0; i < rays.size(); ++i) {
         if (!state[i]) continue;
         if (state[i] != 1) return false;
-        const Vec3 toLight = (light.position - hits[i].point).normalized();
-        if (normals[i].dot(toLight) < exact::kEpsilon - 1e-12) continue;
+        // The light's cosine under kEpsilon (less a margin) casts no shadow ray; told without
+        // normalising the direction to the light.
+        const Vec3 toLight = light.position - hits[i].point;
+        const double along = normals[i].dot(toLight), least = exact::kEpsilon - 1e-12;
+        if (along < 0.0 || along * along < least * least * toLight.squaredNorm()) continue;
         if (!crossesOnce(object, hits[i], precision[i], light.position)) return false;
     }
     return true;
