@@ -216,9 +216,10 @@ Rgb exponentError(const Rgb& x, const Rgb& e, double exponent) {
 }
 
 // Glass that filters every shadow ray crossing it alike: transparent, one layer, a solid
-// pigment, no fade (which would depend on the distance travelled inside).
+// pigment, no fade (which would depend on the distance travelled inside), and hits that the
+// shadow search counts (no no_shadow).
 bool clearGlass(const Primitive& p) {
-    return !p.opaque && oneLayer(p) && p.texture->pigment.kind == Pigment::Kind::Solid &&
+    return !p.opaque && !p.noShadowHit && oneLayer(p) && p.texture->pigment.kind == Pigment::Kind::Solid &&
            !(p.interior && p.interior->fadePower > 0.0 && std::abs(p.interior->fadeDistance) > exact::kEpsilon);
 }
 
@@ -955,7 +956,7 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
             // behind it (callgrind, 640x480: a third of sphere_grid's shadowed floor sets).
             if (!clear && !light.parallel &&
                 std::any_of(found.begin(), found.end(), [&](const Primitive* o) {
-                    return o != &surface && o->opaque && inUmbra(light.position, centre, radius, *o);
+                    return o != &surface && o->opaque && !o->noShadowHit && inUmbra(light.position, centre, radius, *o);
                 })) {
                 hints.culledLights |= std::uint64_t(1) << li;
                 ++ctx.stats.lightsCulled;
