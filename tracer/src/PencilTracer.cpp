@@ -33,8 +33,10 @@ constexpr std::size_t kListLimit = 8;
 // A set too busy for a list searches the whole scene ray by ray; the rays that meet one object
 // this often are shaded together as a set, the others traced on one by one (callgrind,
 // 640x480: sphere_grid and csg_lenses -0.7 % against all traced one by one; groups from 4
-// rays cost 1 % more on sphere_grid, from 16 0.2 % more; all shaded as sets 6 % more).
-constexpr long kGroupMin = 8;
+// rays cost 1 % more on sphere_grid, from 16 0.2 % more; all shaded as sets 6 % more). Of a
+// set searched through its list, groups of fewer than 4 (sphere_grid -0.4 %, the others the
+// same; 2: -0.1 %, 8: csg_lenses +0.2 %, 16: +0.6-1.1 %).
+constexpr long kGroupMin = 8, kListGroupMin = 4;
 
 bool convexSimple(const Primitive& p) {
     return p.unrestricted() &&
@@ -343,7 +345,7 @@ void PencilTracer::traceExactly(ConstRaySet rays, int level, const InteriorStack
     for (std::size_t i = 0; i < n; ++i) {
         const Primitive* top = f.listTops[i];
         if (!top) continue;
-        if (!list && std::count(f.listTops.begin() + static_cast<long>(i), f.listTops.end(), top) < kGroupMin) {
+        if (std::count(f.listTops.begin() + static_cast<long>(i), f.listTops.end(), top) < (list ? kListGroupMin : kGroupMin)) {
             const PencilRay& r = rays[i]; // from its hit on, as ExactTracer::trace would go on
             colour[r.slot] = tracer_.traceFrom(f.listHits[i], r.ray, r.weight, level, interiors, continued, ctx.rays, ctx.scratch);
             error[r.slot] = Rgb::Zero();
