@@ -28,8 +28,10 @@ constexpr std::size_t kExactCameraSet = 64;
 constexpr std::size_t kCandidateLimit = 8, kOccluderLimit = 16;
 // Objects a set traced exactly may search through (a list this long costs about a BVH search:
 // callgrind, 640x480, with camera pencils traced whole, 8 against 12 cost 0.25-0.43 % less on
-// the benchmark scenes, 6 the same, 4 and 20 more; the images are the same).
-constexpr std::size_t kListLimit = 8;
+// the benchmark scenes, 4 and 20 more; once small groups went on from their hits, 6 and 5 cost
+// 0.1-0.15 % less than 8 on csg_lenses and sphere_grid, 4 0.6 % more on sphere_grid; the
+// images are within their bounds either way).
+constexpr std::size_t kListLimit = 6;
 // A set too busy for a list searches the whole scene ray by ray; the rays that meet one object
 // this often are shaded together as a set, the others traced on one by one (callgrind,
 // 640x480: sphere_grid and csg_lenses -0.7 % against all traced one by one; groups from 4
