@@ -544,6 +544,45 @@ BallNearSphere ballNearSphere(const exact::Primitive& sphere, std::mt19937& rng,
     return b;
 }
 
+// The object a ray meets first (required to meet one).
+const exact::Primitive& objectAlong(const Setup& s, const exact::Ray& ray) {
+    exact::Hit hit;
+    REQUIRE(exactHit(s, ray, hit));
+    return *hit.primitive;
+}
+
+// Over 3000 balls near `sphere` (ballNearSphere): how many a claim about the shadow rays of the
+// ball holds for, and of the deep ones. From every ball it holds for, shadow rays from 20
+// points of it (10 on its surface) toward the light must bear it out: `crossed` of their
+// number of crossings of the sphere, as the shadow search counts them.
+struct Claims {
+    int said = 0, deep = 0, deepSaid = 0;
+};
+
+template <class Claim, class Crossed>
+Claims checkClaims(const Setup& s, const exact::Primitive& sphere, unsigned seed, double beyond, Claim claim,
+                   Crossed crossed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> uni(-1.0, 1.0);
+    Claims c;
+    for (int i = 0; i < 3000; ++i) {
+        const BallNearSphere b = ballNearSphere(sphere, rng, beyond);
+        const bool holds = claim(b.light, b.centre, b.radius);
+        c.said += holds;
+        c.deep += b.deep;
+        c.deepSaid += b.deep && holds;
+        if (!holds) continue;
+        for (int k = 0; k < 20; ++k) {
+            const Vec3 u = Vec3(uni(rng), uni(rng), uni(rng)).normalized();
+            const Vec3 point = b.centre + (k < 10 ? b.radius : b.radius * std::abs(uni(rng))) * u;
+            INFO("light " << b.light.transpose() << ", ball " << b.centre.transpose() << " radius " << b.radius
+                          << ", point " << point.transpose());
+            REQUIRE(crossed(shadowCrossings(s, sphere, point, b.light)));
+        }
+    }
+    return c;
+}
+
 } // namespace
 
 TEST_CASE("pencil volumes: every shadow ray from a ball said to lie in a sphere's umbra meets the sphere", "[pencil]") {
@@ -552,37 +591,19 @@ TEST_CASE("pencil volumes: every shadow ray from a ball said to lie in a sphere'
     // the ball (its surface too) toward the light meet the sphere as the shadow search counts;
     // and it says so for most balls that lie well inside the umbra.
     const Setup s = load("sphere { <0, 1, 0>, 0.8 }");
-    exact::Hit hit;
-    REQUIRE(exactHit(s, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()}, hit));
-    const exact::Primitive& sphere = *hit.primitive;
-    std::mt19937 rng(31);
-    std::uniform_real_distribution<double> uni(-1.0, 1.0);
-    int said = 0, deep = 0, deepSaid = 0;
-    for (int i = 0; i < 3000; ++i) {
-        const BallNearSphere b = ballNearSphere(sphere, rng, 0.0);
-        const Vec3 &light = b.light, &centre = b.centre;
-        const double radius = b.radius;
-        const bool umbra = inUmbra(light, centre, radius, sphere);
-        said += umbra;
-        deep += b.deep;
-        deepSaid += b.deep && umbra;
-        if (!umbra) continue;
-        for (int k = 0; k < 20; ++k) {
-            const Vec3 u = Vec3(uni(rng), uni(rng), uni(rng)).normalized();
-            const Vec3 point = centre + (k < 10 ? radius : radius * std::abs(uni(rng))) * u;
-            INFO("light " << light.transpose() << ", ball " << centre.transpose() << " radius " << radius << ", point "
-                          << point.transpose());
-            REQUIRE(shadowCrossings(s, sphere, point, light) >= 1);
-        }
-    }
-    INFO(said << " balls said to be in the umbra, " << deepSaid << " of " << deep << " well inside it");
-    CHECK(deep > 300);
-    CHECK(deepSaid == deep);
-    CHECK(said < 3000);
+    const exact::Primitive& sphere = objectAlong(s, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()});
+    const Claims c = checkClaims(
+        s, sphere, 31, 0.0,
+        [&](const Vec3& light, const Vec3& centre, double radius) { return inUmbra(light, centre, radius, sphere); },
+        [](int crossings) { return crossings >= 1; });
+    INFO(c.said << " balls said to be in the umbra, " << c.deepSaid << " of " << c.deep << " well inside it");
+    CHECK(c.deep > 300);
+    CHECK(c.deepSaid == c.deep);
+    CHECK(c.said < 3000);
     // Not a plain sphere: none.
     const Setup clipped = load("sphere { <0, 1, 0>, 0.8 clipped_by { plane { y, 1.5 } } }");
-    REQUIRE(exactHit(clipped, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()}, hit));
-    CHECK_FALSE(inUmbra(Vec3(0, 10, 0), Vec3(0, -2, 0), 0.1, *hit.primitive));
+    const exact::Primitive& piece = objectAlong(clipped, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()});
+    CHECK_FALSE(inUmbra(Vec3(0, 10, 0), Vec3(0, -2, 0), 0.1, piece));
 }
 
 TEST_CASE("pencil volumes: every shadow ray from a ball said to cross a glass sphere twice does", "[pencil]") {
@@ -591,33 +612,15 @@ TEST_CASE("pencil volumes: every shadow ray from a ball said to cross a glass sp
     // the light cross the sphere exactly twice as the shadow search counts; and it says so for
     // most balls well inside the shadow, beyond the sphere.
     const Setup s = load("sphere { <0, 1, 0>, 0.8 }");
-    exact::Hit hit;
-    REQUIRE(exactHit(s, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()}, hit));
-    const exact::Primitive& sphere = *hit.primitive;
-    std::mt19937 rng(37);
-    std::uniform_real_distribution<double> uni(-1.0, 1.0);
-    int said = 0, deep = 0, deepSaid = 0;
-    for (int i = 0; i < 3000; ++i) {
-        const BallNearSphere b = ballNearSphere(sphere, rng, sphere.radius);
-        const Vec3 &light = b.light, &centre = b.centre;
-        const double radius = b.radius;
-        const bool twice = crossesTwice(light, centre, radius, sphere);
-        said += twice;
-        deep += b.deep;
-        deepSaid += b.deep && twice;
-        if (!twice) continue;
-        for (int k = 0; k < 20; ++k) {
-            const Vec3 u = Vec3(uni(rng), uni(rng), uni(rng)).normalized();
-            const Vec3 point = centre + (k < 10 ? radius : radius * std::abs(uni(rng))) * u;
-            INFO("light " << light.transpose() << ", ball " << centre.transpose() << " radius " << radius << ", point "
-                          << point.transpose());
-            REQUIRE(shadowCrossings(s, sphere, point, light) == 2);
-        }
-    }
-    INFO(said << " balls said to be crossed twice, " << deepSaid << " of " << deep << " well inside the shadow");
-    CHECK(deep > 300);
-    CHECK(deepSaid == deep);
-    CHECK(said < 2500);
+    const exact::Primitive& sphere = objectAlong(s, exact::Ray{Vec3(0, 1, -5), Vec3::UnitZ()});
+    const Claims c = checkClaims(
+        s, sphere, 37, sphere.radius,
+        [&](const Vec3& light, const Vec3& centre, double radius) { return crossesTwice(light, centre, radius, sphere); },
+        [](int crossings) { return crossings == 2; });
+    INFO(c.said << " balls said to be crossed twice, " << c.deepSaid << " of " << c.deep << " well inside the shadow");
+    CHECK(c.deep > 300);
+    CHECK(c.deepSaid == c.deep);
+    CHECK(c.said < 2500);
     // Rays that graze the sphere (passing it `off` from its centre), where the chord is short:
     // not said to cross twice; a little farther in, they are.
     const Vec3 light(0, 1, -10);

@@ -23,7 +23,13 @@ bool plainIntersection(const exact::Primitive& p) {
 bool staysOutside(const exact::Primitive& piece, const exact::Ray& ray) {
     if (piece.inverted || !piece.unrestricted()) return false;
     constexpr double t0 = exact::kMinIsectDepth;
-    const auto& inverse = piece.transform.inverse;
+    // The ray in the piece's own space where it has one (the same depths along it).
+    Vec3 q = ray.origin, e = ray.direction;
+    if (piece.kind == PrimitiveKind::Ellipsoid || (piece.kind == PrimitiveKind::Box && piece.transformed)) {
+        const auto& inverse = piece.transform.inverse;
+        q = inverse.block<3, 3>(0, 0) * q + inverse.block<3, 1>(0, 3);
+        e = inverse.block<3, 3>(0, 0) * e;
+    }
     switch (piece.kind) {
     case PrimitiveKind::Plane: {
         const double nd = piece.normal.dot(ray.direction);
@@ -32,22 +38,12 @@ bool staysOutside(const exact::Primitive& piece, const exact::Ray& ray) {
     }
     case PrimitiveKind::Sphere:
     case PrimitiveKind::Ellipsoid: {
-        Vec3 q = ray.origin, e = ray.direction;
-        if (piece.kind == PrimitiveKind::Ellipsoid) {
-            q = inverse.block<3, 3>(0, 0) * q + inverse.block<3, 1>(0, 3);
-            e = inverse.block<3, 3>(0, 0) * e;
-        }
         const Vec3 v = q - piece.centre;
         const double r2 = piece.radius * piece.radius;
         return v.dot(e) >= 0.0 &&
                (v + t0 * e).squaredNorm() > r2 * (1.0 + 1e-9) + 1e-12 * (q.squaredNorm() + piece.centre.squaredNorm());
     }
     case PrimitiveKind::Box: {
-        Vec3 q = ray.origin, e = ray.direction;
-        if (piece.transformed) {
-            q = inverse.block<3, 3>(0, 0) * q + inverse.block<3, 1>(0, 3);
-            e = inverse.block<3, 3>(0, 0) * e;
-        }
         const double size = q.norm() + piece.corner1.norm() + piece.corner2.norm() + 1.0;
         const double slack = 1e-9 * size; // in object space, about the box
         double enter = -INFINITY, leave = INFINITY;
@@ -88,6 +84,21 @@ bool reachedFromOutside(const exact::Primitive& p, const exact::Hit& hit, const 
     return piece.kind == PrimitiveKind::Sphere && (hit.point - piece.centre).dot(ray.direction) < 0.0;
 }
 
+double hitPrecision(const exact::Primitive& p, const exact::Ray& ray, const Vec3& hit) {
+    const double t = (hit - ray.origin).lpNorm<1>(), o = ray.origin.lpNorm<1>();
+    if (p.kind == PrimitiveKind::Sphere) {
+        const double h = std::abs((hit - p.centre).dot(ray.direction));
+        return exact::kRootRounding * (((ray.origin - p.centre).squaredNorm() + p.radius * p.radius) / std::max(h, 1e-300) +
+                                       o + t + p.centre.lpNorm<1>());
+    }
+    if (p.kind == PrimitiveKind::Plane) {
+        const double nd = std::abs(p.normal.dot(ray.direction));
+        return exact::kRootRounding *
+               ((std::abs(p.normal.dot(ray.origin)) + std::abs(p.planeD)) / std::max(nd, 1e-300) + o + t);
+    }
+    return INFINITY;
+}
+
 bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precision, const Vec3& light) {
     const bool ball = p.plainSphere();
     if (!ball && !plainIntersection(p)) return false;
@@ -95,7 +106,7 @@ bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precis
         ball ? std::span<const exact::Primitive* const>(&hit.primitive, 1) : std::span<const exact::Primitive* const>(p.children);
     const exact::Primitive* own = hit.primitive;
     if (ball ? own != &p : std::find(pieces.begin(), pieces.end(), own) == pieces.end()) return false;
-    constexpr double tolerance = exact::kSmallTolerance, eps = 4.0 * 1.1102230246251565e-16;
+    constexpr double tolerance = exact::kSmallTolerance;
     const Vec3 toLight = light - hit.point;
     const double distance = toLight.norm();
     const Vec3 L = toLight / distance;
@@ -106,7 +117,7 @@ bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precis
         const double exit = -b + std::sqrt(std::max(b * b - (v.squaredNorm() - r * r), 0.0));
         // hitPrecision's terms from the point, with |v| <= 1.01 r (the point is on the ball)
         // and |point| + exit + |centre| <= 2 |centre| + 3.01 r.
-        const double exitPrecision = eps * (2.03 * r * r / -b + 2.0 * p.centre.lpNorm<1>() + 3.01 * r);
+        const double exitPrecision = exact::kRootRounding * (2.03 * r * r / -b + 2.0 * p.centre.lpNorm<1>() + 3.01 * r);
         return exit > 2.0 * tolerance && exit < distance - 2.0 * tolerance && v.squaredNorm() < 1.02 * r * r &&
                exitPrecision / cosine < 0.1 * tolerance;
     }
@@ -129,17 +140,13 @@ bool crossesOnce(const exact::Primitive& p, const exact::Hit& hit, double precis
         }
     }
     if (!(exit > 2.0 * tolerance && exit < distance - 2.0 * tolerance)) return false;
-    // The exit point, clearly inside every other piece, and how precisely the search finds it
-    // (as hitPrecision: the roots' cancellation over the half chord h, and o + t d).
+    // The exit point, clearly inside every other piece, and how precisely the search from the
+    // hit finds it (its cosine: the half chord h over the radius).
     const Vec3 at = hit.point + exit * L;
     for (const exact::Primitive* piece : pieces)
         if (piece != out && !((at - piece->centre).squaredNorm() < piece->radius * piece->radius * (1.0 - 1e-9))) return false;
-    const Vec3 v = hit.point - out->centre;
     const double h = std::abs((at - out->centre).dot(L));
-    const double exitPrecision =
-        eps * ((v.squaredNorm() + out->radius * out->radius) / std::max(h, 1e-300) + hit.point.lpNorm<1>() + exit +
-               out->centre.lpNorm<1>()); // (1-norms: no smaller than the lengths)
-    return exitPrecision / (h / out->radius) < 0.1 * tolerance;
+    return hitPrecision(*out, exact::Ray{hit.point, L}, at) / (h / out->radius) < 0.1 * tolerance;
 }
 
 } // namespace pencil::pencils

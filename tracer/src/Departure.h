@@ -19,6 +19,15 @@ bool leavesIntersection(const exact::Primitive& p, const exact::Ray& ray);
 // a plane's precision of the piece). False for anything else.
 bool reachedFromOutside(const exact::Primitive& p, const exact::Hit& hit, const exact::Ray& ray);
 
+// How far the exact tracer's computed hit on `p` (a sphere or plane) can lie from the true
+// surface, along the ray: the sphere's roots lose |o - c|^2 eps / h to cancellation (h the half
+// chord), a plane's t its cancellation in n.o + d; both lose (|o| + t) eps in o + t d (eps
+// kRootRounding; the lengths taken as their 1-norms, at most sqrt(3) more, no square roots).
+// A shadow ray toward a light at cosine c from a point inside by E meets the surface again at
+// depth E / c: the self-shadow and crossing arguments hold only where that stays under the
+// shadow tolerance. Other kinds: infinite.
+double hitPrecision(const exact::Primitive& p, const exact::Ray& ray, const Vec3& hit);
+
 // A shadow ray from `hit`, an exact hit within `precision` of its surface reached from
 // inside, toward a point light at `light` meets `p` exactly once as the exact shadow search
 // counts hits (ExactTracer::shadow: beyond kSmallTolerance from either end), where it leaves

@@ -387,11 +387,9 @@ Rgb ExactTracer::lightContribution(const LightSource& light, bool clear, const S
         if (hints.crossedLights && index < 64 && (hints.crossedLights >> index & 1u)) {
             // What shadow() would find: the crossings, each filtered as it filters them (a
             // filter of zero ends in the same nothing as its full shadow).
-            const Rgb& filter = hints.crossedFilters[index];
-            lightColour *= filter;
-            if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
-            if (hints.crossedTwice >> index & 1u) {
-                lightColour *= filter;
+            const int crossings = (hints.crossedTwice >> index & 1u) ? 2 : 1;
+            for (int k = 0; k < crossings; ++k) {
+                lightColour *= hints.crossedFilters[index];
                 if ((lightColour.abs() < kEpsilon).all()) return Rgb::Zero();
             }
         } else if (!shadow(point, toLight, distance, interiors, lightColour, hints.occluders, counters, scratch)) {

@@ -137,27 +137,6 @@ bool seenFromOutside(const Primitive& p, ConstRaySet rays, const std::vector<Hit
     return true;
 }
 
-// How far the exact tracer's computed hit can lie from the true surface, along the ray: the
-// sphere's roots lose |o - c|^2 eps / h to cancellation (h the half chord), a plane's t its
-// cancellation in n.o + d; both lose (|o| + t) eps in o + t d. A shadow ray toward a light at
-// cosine c from a point inside by E meets the surface again at depth E / c: the self-shadow
-// argument below holds only where that stays under the shadow tolerance. Other kinds: none.
-// (The lengths are taken as their 1-norms, at most sqrt(3) more and no square root each.)
-double hitPrecision(const Primitive& p, const Ray& ray, const Vec3& hit) {
-    constexpr double eps = 4.0 * 1.1102230246251565e-16;
-    const double t = (hit - ray.origin).lpNorm<1>(), o = ray.origin.lpNorm<1>();
-    if (p.kind == PrimitiveKind::Sphere) {
-        double h = std::abs((hit - p.centre).dot(ray.direction));
-        return eps * (((ray.origin - p.centre).squaredNorm() + p.radius * p.radius) / std::max(h, 1e-300) + o + t +
-                      p.centre.lpNorm<1>());
-    }
-    if (p.kind == PrimitiveKind::Plane) {
-        double nd = std::abs(p.normal.dot(ray.direction));
-        return eps * ((std::abs(p.normal.dot(ray.origin)) + std::abs(p.planeD)) / std::max(nd, 1e-300) + o + t);
-    }
-    return INFINITY;
-}
-
 // Every point of the ball lies outside a spotlight's falloff cone (or behind it), where its
 // attenuation is exactly zero (POV-Ray's spline is 0 below cos(falloff)).
 bool outsideSpotCone(const LightSource& light, const Vec3& centre, double radius) {
@@ -923,13 +902,13 @@ void PencilTracer::shadeHits(const Primitive& surface, RaySet rays, int level,
                 // the shadow tolerance (points with n.L under POV-Ray's epsilon cast none).
                 const auto self = std::find(found.begin(), found.end(), &surface);
                 bool selfClear = complete && self != found.end() && outside && !bumpy;
-                const std::vector<double>* held = selfClear ? &precisions() : nullptr;
+                const std::vector<double>& held = selfClear ? precisions() : precision; // read only if selfClear
                 for (std::size_t i = 0; i < n && selfClear; ++i) {
                     if (!state[i]) continue;
                     double spread;
                     double c = cosine(i, spread);
                     if (c + spread < exact::kEpsilon) continue; // casts no shadow ray
-                    selfClear = (*held)[i] / std::max(c - spread, exact::kEpsilon) < 0.1 * exact::kSmallTolerance;
+                    selfClear = held[i] / std::max(c - spread, exact::kEpsilon) < 0.1 * exact::kSmallTolerance;
                 }
                 if (selfClear) found.erase(self);
                 clear = complete && found.empty();

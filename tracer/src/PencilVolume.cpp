@@ -115,29 +115,40 @@ bool shadowCone(const Vec3& light, const Vec3& centre, double radius, RayCone& c
     return true;
 }
 
+namespace {
+
+// A sphere and a ball seen from a point light: their distances from it, and the widest angle
+// of a ray from the light to the ball off the axis to the sphere's centre (the axes' angle
+// plus the cone's half-angle). False where the light lies in or too near the ball.
+bool seenFromLight(const Vec3& light, const Vec3& centre, double radius, const Primitive& sphere, double& dS,
+                   double& dB, double& widest) {
+    const Vec3 toSphere = sphere.centre - light, toBall = centre - light;
+    dS = toSphere.norm();
+    dB = toBall.norm();
+    if (!(radius < 0.9 * dB)) return false;
+    widest = std::acos(std::clamp(toBall.dot(toSphere) / (dB * dS), -1.0, 1.0)) + std::asin(radius / dB);
+    return true;
+}
+
+} // namespace
+
 bool inUmbra(const Vec3& light, const Vec3& centre, double radius, const Primitive& occluder) {
     if (!occluder.plainSphere()) return false;
     constexpr double tolerance = exact::kSmallTolerance;
-    const Vec3 toSphere = occluder.centre - light, toBall = centre - light;
-    const double dS = toSphere.norm(), dB = toBall.norm();
-    if (!(dS > occluder.radius + 2.0 * tolerance && radius < 0.9 * dB && dB - radius > dS + 2.0 * tolerance)) return false;
-    const double halfAngle = std::asin(radius / dB), angularRadius = std::asin(occluder.radius / dS);
-    const double between = std::acos(std::clamp(toBall.dot(toSphere) / (dB * dS), -1.0, 1.0));
-    return between + halfAngle < angularRadius - 1e-9;
+    double dS, dB, widest;
+    if (!seenFromLight(light, centre, radius, occluder, dS, dB, widest)) return false;
+    if (!(dS > occluder.radius + 2.0 * tolerance && dB - radius > dS + 2.0 * tolerance)) return false;
+    return widest < std::asin(occluder.radius / dS) - 1e-9;
 }
 
 bool crossesTwice(const Vec3& light, const Vec3& centre, double radius, const Primitive& glass) {
     if (!glass.plainSphere()) return false;
-    constexpr double tolerance = exact::kSmallTolerance, eps = 4.0 * 1.1102230246251565e-16;
+    constexpr double tolerance = exact::kSmallTolerance;
     const double r = glass.radius;
-    const Vec3 toSphere = glass.centre - light, toBall = centre - light;
-    const double dS = toSphere.norm(), dB = toBall.norm();
-    if (!(dS > r + 2.0 * tolerance && radius < 0.9 * dB && dB - radius > dS + r + 2.0 * tolerance)) return false;
-    // The widest ray's angle from the axis to the centre, and its distance from the centre.
-    const double halfAngle = std::asin(radius / dB);
-    const double between = std::acos(std::clamp(toBall.dot(toSphere) / (dB * dS), -1.0, 1.0));
-    const double widest = between + halfAngle;
-    if (!(widest < 0.5 * M_PI)) return false;
+    double dS, dB, widest;
+    if (!seenFromLight(light, centre, radius, glass, dS, dB, widest)) return false;
+    if (!(dS > r + 2.0 * tolerance && dB - radius > dS + r + 2.0 * tolerance && widest < 0.5 * M_PI)) return false;
+    // The widest ray's distance from the centre, and its half chord.
     const double offAxis = dS * std::sin(widest) * (1.0 + 1e-9);
     const double halfChord2 = r * r - offAxis * offAxis;
     if (!(halfChord2 > 4.0 * tolerance * tolerance)) return false; // every half chord over twice the tolerance
@@ -147,7 +158,7 @@ bool crossesTwice(const Vec3& light, const Vec3& centre, double radius, const Pr
     const double far = dB + radius, sphereNorm = glass.centre.norm();
     const double fromBall = ((far + dS) * (far + dS) + r * r) / (r * cosine) + centre.norm() + radius + far + sphereNorm;
     const double fromSphere = 2.0 * r / cosine + 2.0 * sphereNorm + 3.0 * r;
-    return eps * std::max(fromBall, fromSphere) / cosine < 0.1 * tolerance;
+    return exact::kRootRounding * std::max(fromBall, fromSphere) / cosine < 0.1 * tolerance;
 }
 
 bool ShadowCapsule::mayMeetBall(const Vec3& c, double r) const {

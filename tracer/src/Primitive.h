@@ -20,6 +20,9 @@ constexpr double kMaxDistance = 1e7;
 constexpr double kBoundHuge = 2e10;
 constexpr double kSmallTolerance = 1e-3;  // shadow rays
 constexpr double kConeTolerance = 1e-9;
+// Four units of rounding: the relative error allowed each computed term in the bounds on how
+// far an exact hit can lie from its surface (pencils' hitPrecision and its kin).
+constexpr double kRootRounding = 4.0 * 1.1102230246251565e-16;
 
 struct Ray {
     Vec3 origin;
